@@ -1,0 +1,13 @@
+# easel_data: volumes, meshes, images, scenes, file readers, procedural phantoms (GL-free).
+# VTK is included only by files under io/.
+add_library(easel_data
+  volume.cpp
+  camera.cpp
+  image.cpp
+)
+target_include_directories(easel_data PUBLIC ${EASEL_ROOT})
+target_link_libraries(easel_data PUBLIC glm::glm)
+easel_warnings(easel_data)
+add_subdirectory(io)
+add_subdirectory(phantom)
+add_subdirectory(scene)

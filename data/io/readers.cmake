@@ -1,0 +1,1 @@
+# volume/mesh/image readers

@@ -1,0 +1,1 @@
+# data/phantom sources (part of easel_data)

@@ -1,0 +1,1 @@
+# data/scene sources (part of easel_data)

@@ -1,0 +1,108 @@
+#pragma once
+// A scalar (or multi-component) voxel grid placed in Easel's world frame.
+//
+// World frame: patient LPS in millimetres (x towards the patient's left, y posterior, z superior),
+// the DICOM convention. Readers of RAS formats (NIfTI) convert on load, so every volume and mesh
+// in a scene shares one frame and overlays without per-format special cases.
+//
+// Voxel (i,j,k) has its centre at voxelToWorld * (i,j,k,1); the volume's box spans
+// [-0.5, dims-0.5] in index space. voxelToWorld is a general affine: direction cosines, spacing,
+// and shear (gantry tilt) are all represented by it, never by resampling.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace easel {
+
+enum class VoxelType : std::uint8_t { U8, I16, U16, F32 };
+
+const char* voxelTypeName(VoxelType t);
+std::size_t voxelTypeSize(VoxelType t);
+
+struct ValueRange {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+struct Bounds {
+  glm::dvec3 min{0.0};
+  glm::dvec3 max{0.0};
+  glm::dvec3 centre() const { return 0.5 * (min + max); }
+  glm::dvec3 extent() const { return max - min; }
+};
+
+class Volume {
+ public:
+  Volume() = default;
+  // Allocates zeroed voxels. Throws easel::Error on non-positive or absurd dimensions.
+  Volume(std::array<int, 3> dims, VoxelType type, int components = 1);
+
+  const std::array<int, 3>& dims() const { return dims_; }
+  int components() const { return components_; }
+  VoxelType type() const { return type_; }
+  std::size_t voxelCount() const;
+  std::size_t byteSize() const { return bytes_.size(); }
+  const std::byte* data() const { return bytes_.data(); }
+  std::byte* data() { return bytes_.data(); }
+
+  template <class T>
+  T* as() { return reinterpret_cast<T*>(bytes_.data()); }
+  template <class T>
+  const T* as() const { return reinterpret_cast<const T*>(bytes_.data()); }
+
+  // Stored (raw) value, no rescale. Index order x fastest.
+  double stored(int i, int j, int k, int c = 0) const;
+  void setStored(int i, int j, int k, double v, int c = 0);
+  // Physical value (HU for CT): stored * slope + intercept.
+  double value(int i, int j, int k, int c = 0) const {
+    return stored(i, j, k, c) * rescaleSlope + rescaleIntercept;
+  }
+
+  // Geometry.
+  glm::dmat4 voxelToWorld{1.0};
+  glm::dvec3 spacing() const;        // lengths of voxelToWorld's first three columns
+  double minSpacing() const;
+  Bounds worldBounds() const;        // axis-aligned bounds of the voxel box's 8 corners
+  // Sets voxelToWorld from spacing, origin (centre of voxel 0) and direction cosines (columns).
+  void setGeometry(glm::dvec3 spacing, glm::dvec3 origin, const glm::dmat3& direction);
+
+  // HU (or other physical unit) rescale applied to stored values.
+  double rescaleSlope = 1.0;
+  double rescaleIntercept = 0.0;
+
+  // Range of finite stored values, and of physical values (after rescale). Computed on demand
+  // and cached; call invalidateStatistics() after editing voxels.
+  ValueRange storedRange() const;
+  ValueRange valueRange() const;
+  // Number of NaN/Inf voxels (F32 only). Renderers treat them as transparent.
+  std::size_t nonFiniteCount() const;
+  void invalidateStatistics() { statsValid_ = false; }
+
+  // Provenance and non-fatal findings a user should see (e.g. values above BitsStored).
+  std::string source;
+  std::vector<std::string> warnings;
+  // "LPS" (native) or the frame the file was converted from, e.g. "RAS (NIfTI sform)".
+  std::string frameNote = "LPS";
+
+ private:
+  void computeStatistics() const;
+
+  std::array<int, 3> dims_{0, 0, 0};
+  int components_ = 1;
+  VoxelType type_ = VoxelType::U8;
+  std::vector<std::byte> bytes_;
+
+  mutable bool statsValid_ = false;
+  mutable ValueRange stored_{};
+  mutable std::size_t nonFinite_ = 0;
+};
+
+// LPS <-> RAS: flip x and y.
+glm::dmat4 rasToLps();
+
+}  // namespace easel

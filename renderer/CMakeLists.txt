@@ -1,0 +1,5 @@
+# easel_renderer: GL contexts, RAII GL objects, shader assembly and cache, the GPU raycaster.
+# easel_reference (renderer/reference): the CPU reference raycaster, GL-free.
+add_subdirectory(reference)
+include(${CMAKE_CURRENT_SOURCE_DIR}/gl/gl.cmake)        # contexts, loader, objects
+include(${CMAKE_CURRENT_SOURCE_DIR}/shader/shader.cmake) # assembler, compile

@@ -1,0 +1,87 @@
+#pragma once
+// Move-only RAII owners of GL objects (GL 4.5 direct state access). Copy is deleted, the id is
+// zeroed on move, the object is deleted in the destructor. Every buffer and texture registers its
+// size and purpose in a live registry, so `--explain` reports what the GPU actually holds.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "renderer/gl/gl.h"
+
+namespace easel::gl {
+
+struct Allocation {
+  std::string kind;   // "texture3d", "buffer", ...
+  std::string label;  // why it exists, e.g. "volume 0 voxels (R16)"
+  std::size_t bytes = 0;
+};
+// Live GPU allocations made through these wrappers, in creation order.
+std::vector<Allocation> liveAllocations();
+std::size_t liveAllocationBytes();
+
+class Texture {
+ public:
+  Texture() = default;
+  // glCreateTextures(target) + glTextureStorage{1,2,3}D; label and bytes go to the registry.
+  // Throws easel::LimitError when a dimension exceeds the GL limit (naming it) or on
+  // GL_OUT_OF_MEMORY.
+  static Texture create3D(GLenum internalFormat, int w, int h, int d, std::size_t bytes,
+                          std::string label);
+  static Texture create2D(GLenum internalFormat, int w, int h, std::size_t bytes,
+                          std::string label);
+  static Texture create1D(GLenum internalFormat, int w, std::size_t bytes, std::string label);
+  ~Texture();
+  Texture(Texture&& o) noexcept;
+  Texture& operator=(Texture&& o) noexcept;
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+
+ private:
+  GLuint id_ = 0;
+  int registryId_ = -1;
+};
+
+class Buffer {
+ public:
+  Buffer() = default;
+  // glCreateBuffers + glNamedBufferStorage(bytes, data, flags).
+  static Buffer create(std::size_t bytes, const void* data, GLbitfield flags, std::string label);
+  ~Buffer();
+  Buffer(Buffer&& o) noexcept;
+  Buffer& operator=(Buffer&& o) noexcept;
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+  GLuint id() const { return id_; }
+  std::size_t size() const { return bytes_; }
+  explicit operator bool() const { return id_ != 0; }
+
+ private:
+  GLuint id_ = 0;
+  std::size_t bytes_ = 0;
+  int registryId_ = -1;
+};
+
+// A linked program. Compilation and link errors throw easel::Error with the driver log mapped
+// back to `file(line)` of the .glsl sources (see shader/assembler.h).
+class Program {
+ public:
+  Program() = default;
+  explicit Program(GLuint id) : id_(id) {}
+  ~Program();
+  Program(Program&& o) noexcept;
+  Program& operator=(Program&& o) noexcept;
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+
+ private:
+  GLuint id_ = 0;
+};
+
+// Throws easel::Error if glGetError reports anything, naming `what`.
+void checkError(const char* what);
+
+}  // namespace easel::gl

@@ -1,0 +1,1 @@
+# easel_reference

@@ -1,0 +1,37 @@
+# Tests: GoogleTest under CTest. Labels: unit (no GL, no data), gpu (needs a GL 4.5 context,
+# llvmpipe is enough), data (needs the studies under EASEL_DATA_DIR), bench-smoke.
+include(GoogleTest)
+
+set(EASEL_DATA_DIR_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Root of the shared studies (overridable at run time by EASEL_DATA_DIR)")
+
+add_library(easel_test_support STATIC support/data_root.cpp support/golden.cpp)
+target_include_directories(easel_test_support PUBLIC ${EASEL_ROOT})
+target_compile_definitions(easel_test_support PRIVATE
+  EASEL_DATA_DIR_DEFAULT="${EASEL_DATA_DIR_DEFAULT}"
+  EASEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(easel_test_support PUBLIC easel_data GTest::gtest PRIVATE PkgConfig::OIIO)
+easel_warnings(easel_test_support)
+
+# easel_add_test(NAME <exe> SOURCES ... LIBS ... LABELS ...)
+# One executable per area; each GoogleTest case becomes a CTest test carrying the labels.
+# llvmpipe is pinned to 2 threads so that timings and images are reproducible.
+function(easel_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE easel_test_support GTest::gtest_main ${T_LIBS})
+  easel_warnings(${T_NAME})
+  gtest_discover_tests(${T_NAME}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${T_LABELS}"
+               ENVIRONMENT "LP_NUM_THREADS=2;EASEL_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(data)
+add_subdirectory(tf)
+add_subdirectory(renderer)
+add_subdirectory(app)
+if(EASEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,4 @@
+add_subdirectory(io)
+add_subdirectory(dicom)
+add_subdirectory(phantom)
+add_subdirectory(scene)

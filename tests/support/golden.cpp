@@ -1,0 +1,1 @@
+// golden image comparison: see golden.h
