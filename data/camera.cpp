@@ -9,19 +9,18 @@
 
 namespace easel {
 
-namespace {
-struct Basis {
-  glm::dvec3 right, up, forward;
-};
-
-Basis cameraBasis(const Camera& cam) {
+CameraBasis cameraBasis(const Camera& cam) {
   const glm::dvec3 f = glm::normalize(cam.target - cam.eye);
   glm::dvec3 r = glm::cross(f, cam.up);
   if (glm::length(r) < 1e-12) throw Error("camera up vector is parallel to the view direction");
   r = glm::normalize(r);
   return {r, glm::cross(r, f), f};
 }
-}  // namespace
+
+double viewPlaneHeight(const Camera& cam) {
+  return cam.orthographic ? cam.orthoHeight
+                          : 2.0 * std::tan(0.5 * cam.fovYDegrees * M_PI / 180.0);
+}
 
 Camera Camera::framing(const Bounds& bounds, glm::dvec3 viewDir, glm::dvec3 up, double fovY) {
   Camera cam;
@@ -38,15 +37,13 @@ Camera Camera::framing(const Bounds& bounds, glm::dvec3 viewDir, glm::dvec3 up, 
 }
 
 Ray cameraRay(const Camera& cam, int x, int y, int width, int height) {
-  const Basis b = cameraBasis(cam);
+  const CameraBasis b = cameraBasis(cam);
   const double aspect = double(width) / double(height);
   const double u = ((x + 0.5) / width - 0.5);       // [-0.5, 0.5], left to right
   const double v = (0.5 - (y + 0.5) / height);      // [-0.5, 0.5], bottom to top
-  if (cam.orthographic) {
-    const double h = cam.orthoHeight;
+  const double h = viewPlaneHeight(cam);
+  if (cam.orthographic)
     return {cam.eye + b.right * (u * h * aspect) + b.up * (v * h), b.forward};
-  }
-  const double h = 2.0 * std::tan(0.5 * cam.fovYDegrees * M_PI / 180.0);
   const glm::dvec3 d = b.forward + b.right * (u * h * aspect) + b.up * (v * h);
   return {cam.eye, glm::normalize(d)};
 }

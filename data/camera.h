@@ -28,6 +28,15 @@ struct Ray {
   glm::dvec3 dir;  // unit length
 };
 
+// Orthonormal camera frame; throws easel::Error if up is parallel to the view direction.
+struct CameraBasis {
+  glm::dvec3 right, up, forward;
+};
+CameraBasis cameraBasis(const Camera& cam);
+// Half-extents of the view plane, scaled: the offset of pixel u in [-0.5, 0.5] is
+// u * viewPlaneWidth (at unit distance for perspective, in mm for orthographic).
+double viewPlaneHeight(const Camera& cam);
+
 // Ray through the centre of pixel (x, y) of a width x height image.
 Ray cameraRay(const Camera& cam, int x, int y, int width, int height);
 

@@ -3,3 +3,4 @@
 add_subdirectory(reference)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gl/gl.cmake)        # contexts, loader, objects
 include(${CMAKE_CURRENT_SOURCE_DIR}/shader/shader.cmake) # assembler, compile
+include(${CMAKE_CURRENT_SOURCE_DIR}/raycast/raycast.cmake) # the GPU raycaster

@@ -30,6 +30,8 @@ endfunction()
 
 add_subdirectory(data)
 add_subdirectory(tf)
+add_subdirectory(reference)
+add_subdirectory(raycast)
 add_subdirectory(renderer)
 add_subdirectory(app)
 if(EASEL_BUILD_BENCH)

@@ -1,1 +1,5 @@
-# easel_reference
+# easel_reference: the CPU reference raycaster (double precision, GL-free).
+add_library(easel_reference reconstruct.cpp ray_box.cpp reference_raycaster.cpp)
+target_include_directories(easel_reference PUBLIC ${EASEL_ROOT})
+target_link_libraries(easel_reference PUBLIC easel_data easel_tf Threads::Threads)
+easel_warnings(easel_reference)

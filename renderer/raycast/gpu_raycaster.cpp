@@ -1,0 +1,198 @@
+#include "renderer/raycast/gpu_raycaster.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+#include "data/error.h"
+#include "renderer/raycast/raycast_params.h"
+#include "renderer/shader/assembler.h"
+#include "renderer/shader/compile.h"
+#include "renderer/raycast/volume_texture.h"
+
+namespace easel {
+
+struct GpuRaycaster::VolumeUpload {
+  const Volume* volume = nullptr;
+  const void* bytes = nullptr;
+  std::size_t byteSize = 0;
+  VolumeTexture gpu;
+  // Empty-space skipping: the min/max grid for one block size, its occupancy for one TF.
+  MinMaxGrid grid;
+  gl::Texture occupancy;
+  std::vector<std::uint8_t> occupancyContents;
+};
+
+GpuRaycaster::GpuRaycaster() {
+  params_ = gl::Buffer::create(sizeof(RaycastParams), nullptr, GL_DYNAMIC_STORAGE_BIT,
+                               "raycast parameters (uniform block)");
+  counter_ = gl::Buffer::create(sizeof(std::uint32_t), nullptr,
+                                GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT,
+                                "raycast sample counter");
+}
+
+GpuRaycaster::~GpuRaycaster() = default;
+
+std::vector<std::string> GpuRaycaster::compiledVariants() const {
+  std::vector<std::string> names;
+  for (const auto& [key, prog] : programs_) names.push_back(key.name());
+  return names;
+}
+
+const gl::Program& GpuRaycaster::program(const ShaderKey& key) {
+  auto it = programs_.find(key);
+  if (it != programs_.end()) return it->second;
+  const shader::AssembledSource src = shader::assemble(
+      "raycast/raycast.comp.glsl", key.defines(),
+      shader::directoryLoader(shader::defaultShaderDir()));
+  if (!dumpDir_.empty()) {
+    std::filesystem::create_directories(dumpDir_);
+    std::ofstream(std::filesystem::path(dumpDir_) / (key.name() + ".comp")) << src.text;
+  }
+  return programs_.emplace(key, shader::compileCompute(src, key.name())).first->second;
+}
+
+GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v) {
+  if (volume_ && volume_->volume == &v && volume_->bytes == v.data() &&
+      volume_->byteSize == v.byteSize())
+    return *volume_;
+  volume_.reset();  // free the old texture before allocating the new one (GPU budget)
+  auto vu = std::make_unique<VolumeUpload>();
+  vu->volume = &v;
+  vu->bytes = v.data();
+  vu->byteSize = v.byteSize();
+  vu->gpu = uploadVolumeTexture(v);
+  volume_ = std::move(vu);
+  return *volume_;
+}
+
+void GpuRaycaster::uploadTf(const TfLut& lut) {
+  if (tf_ && lut.rgba == tfContents_) return;
+  const int n = int(lut.rgba.size());
+  if (!tf_ || tfContents_.size() != lut.rgba.size())
+    tf_ = gl::Texture::create1D(GL_RGBA32F, n, std::size_t(n) * 16,
+                                "transfer-function table (" + std::to_string(n) + " entries)");
+  glTextureSubImage1D(tf_.id(), 0, 0, n, GL_RGBA, GL_FLOAT, lut.rgba.data());
+  glTextureParameteri(tf_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(tf_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl::checkError("uploading the transfer-function table");
+  tfContents_ = lut.rgba;
+}
+
+void GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block) {
+  if (vu.grid.dims[0] == 0 || vu.grid.block != block) {
+    vu.grid = computeMinMaxGrid(*vu.volume, block);
+    vu.occupancy = gl::Texture();
+    vu.occupancyContents.clear();
+  }
+  std::vector<std::uint8_t> occ = occupancy(vu.grid, lut);
+  if (vu.occupancy && occ == vu.occupancyContents) return;
+  const auto& g = vu.grid.dims;
+  if (!vu.occupancy)
+    vu.occupancy = gl::Texture::create3D(GL_R8UI, g[0], g[1], g[2], occ.size(),
+                                         "empty-space skipping occupancy " +
+                                             std::to_string(g[0]) + "x" + std::to_string(g[1]) +
+                                             "x" + std::to_string(g[2]));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage3D(vu.occupancy.id(), 0, 0, 0, 0, g[0], g[1], g[2], GL_RED_INTEGER,
+                      GL_UNSIGNED_BYTE, occ.data());
+  // Integer textures read 0 under LINEAR filtering on llvmpipe: they must be NEAREST.
+  glTextureParameteri(vu.occupancy.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(vu.occupancy.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl::checkError("uploading the occupancy grid");
+  vu.occupancyContents = std::move(occ);
+}
+
+Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
+  if (!job.volume) throw Error("render job has no volume");
+  const Volume& vol = *job.volume;
+  const RenderSettings& s = job.settings;
+  if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
+    throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                " is outside 1..16384");
+  if (!(s.step > 0.0)) throw Error("render step must be positive");
+
+  const ShaderKey key = shaderKeyFor(s);
+  const gl::Program& prog = program(key);
+  VolumeUpload& vu = upload(vol);
+  uploadTf(job.lut);
+  if (key.emptySpaceSkipping) uploadOccupancy(vu, job.lut, s.skipBlock);
+
+  // Parameters (float on the GPU; the camera frame is built in double first).
+  RaycastParams p{};
+  const glm::dmat4 worldToIndex = glm::inverse(vol.voxelToWorld);
+  p.worldToIndex = glm::mat4(worldToIndex);
+  p.gradientToWorld = glm::mat4(glm::dmat4(glm::transpose(glm::dmat3(worldToIndex))));
+  const CameraBasis b = cameraBasis(job.camera);
+  const double h = viewPlaneHeight(job.camera);
+  const double aspect = double(s.width) / double(s.height);
+  p.eye = glm::vec4(glm::vec3(job.camera.eye), 1.0f);
+  p.camRight = glm::vec4(glm::vec3(b.right * (h * aspect)), 0.0f);
+  p.camUp = glm::vec4(glm::vec3(b.up * h), 0.0f);
+  p.camForward = glm::vec4(glm::vec3(b.forward), 0.0f);
+  p.background = glm::vec4(s.background);
+  const int n = int(job.lut.rgba.size());
+  p.tfRange = glm::vec4(float(job.lut.lo), float(job.lut.hi),
+                        float((n - 1) / (job.lut.hi - job.lut.lo)), float(n));
+  p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
+  const double dt = job.worldStep();
+  p.march = glm::vec4(float(dt), float(dt / job.opacityUnitDistance), float(s.earlyTermination),
+                      job.camera.orthographic ? 1.0f : 0.0f);
+  const ShadingParams& sp = job.shadingParams;
+  p.shadingCoeffs = glm::vec4(sp.ambient, sp.diffuse, sp.specular, sp.shininess);
+  const auto& d = vol.dims();
+  p.dims = glm::ivec4(d[0], d[1], d[2], s.skipBlock);
+  p.imageSize = glm::ivec4(s.width, s.height, 0, 0);
+  p.skipDims = glm::ivec4(vu.grid.dims[0], vu.grid.dims[1], vu.grid.dims[2], 0);
+  glNamedBufferSubData(params_.id(), 0, sizeof(p), &p);
+  const std::uint32_t zero = 0;
+  glNamedBufferSubData(counter_.id(), 0, sizeof(zero), &zero);
+
+  gl::Texture colour = gl::Texture::create2D(GL_RGBA32F, s.width, s.height,
+                                             std::size_t(s.width) * s.height * 16,
+                                             "raycast colour image (RGBA32F)");
+  gl::Texture depth = gl::Texture::create2D(GL_R32F, s.width, s.height,
+                                            std::size_t(s.width) * s.height * 4,
+                                            "raycast depth image (R32F)");
+
+  glUseProgram(prog.id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counter_.id());
+  glBindTextureUnit(0, vu.gpu.texture.id());
+  glBindTextureUnit(1, tf_.id());
+  if (key.emptySpaceSkipping) glBindTextureUnit(2, vu.occupancy.id());
+  glBindImageTexture(0, colour.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(1, depth.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+
+  GLuint query = 0;
+  glCreateQueries(GL_TIME_ELAPSED, 1, &query);
+  glBeginQuery(GL_TIME_ELAPSED, query);
+  glDispatchCompute(GLuint((s.width + 7) / 8), GLuint((s.height + 7) / 8), 1);
+  glEndQuery(GL_TIME_ELAPSED);
+  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+
+  Image img(s.width, s.height);
+  img.depth.resize(std::size_t(s.width) * s.height);
+  glGetTextureImage(colour.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(img.rgba.size() * 16),
+                    img.rgba.data());
+  glGetTextureImage(depth.id(), 0, GL_RED, GL_FLOAT, GLsizei(img.depth.size() * 4),
+                    img.depth.data());
+  std::uint32_t samples = 0;
+  glGetNamedBufferSubData(counter_.id(), 0, sizeof(samples), &samples);
+  GLuint64 ns = 0;
+  glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+  glDeleteQueries(1, &query);
+  gl::checkError("raycasting");
+  if (stats) {
+    stats->samples = samples;
+    stats->gpuMilliseconds = double(ns) * 1e-6;
+    stats->key = key;
+  }
+  return img;
+}
+
+}  // namespace easel

@@ -1,0 +1,56 @@
+#pragma once
+// The GPU raycaster: one compute dispatch per frame for one volume (shaders/raycast/).
+// Uploads are cached across frames: the volume texture per volume, the min/max grid per volume
+// and block size, the occupancy per TF; programs per ShaderKey.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "data/image.h"
+#include "renderer/gl/objects.h"
+#include "renderer/raycast/shader_key.h"
+#include "renderer/raycast/skip_grid.h"
+#include "renderer/render_job.h"
+
+namespace easel {
+
+struct RaycastStats {
+  std::uint64_t samples = 0;  // reconstructed samples, read back from the shader's counter
+  double gpuMilliseconds = 0.0;  // dispatch + finish, measured with a GL timer query
+  ShaderKey key;
+};
+
+class GpuRaycaster {
+ public:
+  // A GL 4.5 context must be current for the lifetime of this object.
+  GpuRaycaster();
+  ~GpuRaycaster();
+  GpuRaycaster(const GpuRaycaster&) = delete;
+  GpuRaycaster& operator=(const GpuRaycaster&) = delete;
+
+  Image render(const RenderJob& job, RaycastStats* stats = nullptr);
+
+  // Where to write every assembled shader variant as it is compiled (empty: nowhere).
+  void setShaderDumpDir(std::string dir) { dumpDir_ = std::move(dir); }
+  // Names of the programs compiled so far.
+  std::vector<std::string> compiledVariants() const;
+
+ private:
+  struct VolumeUpload;
+  const gl::Program& program(const ShaderKey& key);
+  VolumeUpload& upload(const Volume& volume);
+  void uploadTf(const TfLut& lut);
+  void uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block);
+
+  std::map<ShaderKey, gl::Program> programs_;
+  std::unique_ptr<VolumeUpload> volume_;
+  gl::Texture tf_;
+  std::vector<glm::vec4> tfContents_;
+  gl::Buffer params_;
+  gl::Buffer counter_;
+  std::string dumpDir_;
+};
+
+}  // namespace easel

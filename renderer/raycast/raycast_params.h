@@ -1,0 +1,27 @@
+#pragma once
+// The std140 block shaders/raycast/params.glsl declares, defined once here.
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+namespace easel {
+
+struct alignas(16) RaycastParams {
+  glm::mat4 worldToIndex;
+  glm::mat4 gradientToWorld;
+  glm::vec4 eye;
+  glm::vec4 camRight;
+  glm::vec4 camUp;
+  glm::vec4 camForward;
+  glm::vec4 background;
+  glm::vec4 tfRange;
+  glm::vec4 valueMap;
+  glm::vec4 march;
+  glm::vec4 shadingCoeffs;
+  glm::ivec4 dims;
+  glm::ivec4 imageSize;
+  glm::ivec4 skipDims;
+};
+// 2 mat4 + 9 vec4 + 3 ivec4, all 16-byte aligned: any change here must change params.glsl.
+static_assert(sizeof(RaycastParams) == 2 * 64 + 12 * 16, "std140 layout of RaycastParams");
+
+}  // namespace easel

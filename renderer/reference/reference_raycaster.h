@@ -1,0 +1,28 @@
+#pragma once
+// The CPU reference raycaster: the image model of renderer/render_job.h in double precision,
+// with no empty-space skipping. It is the ground truth the GPU raycaster is tested against.
+#include <cstdint>
+
+#include "data/image.h"
+#include "renderer/render_job.h"
+
+namespace easel {
+
+struct ReferenceStats {
+  std::uint64_t samples = 0;  // reconstructed samples along all rays
+};
+
+// Renders with up to `threads` worker threads (0: hardware concurrency); results do not depend
+// on the thread count.
+Image renderReference(const RenderJob& job, ReferenceStats* stats = nullptr, int threads = 0);
+
+// One ray, for tests: composited colour before the background is applied (rgb premultiplied,
+// a = accumulated opacity) and the depth (t where opacity first reaches 0.5, +inf if never).
+struct RayResult {
+  glm::dvec4 rgba{0.0};
+  double depth = 0.0;
+  std::uint64_t samples = 0;
+};
+RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay);
+
+}  // namespace easel

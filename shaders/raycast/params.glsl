@@ -1,0 +1,18 @@
+// Per-frame raycast parameters. Mirrors renderer/raycast/raycast_params.h (std140, binding 0);
+// a static_assert there guards the layout.
+layout(std140, binding = 0) uniform RaycastParams {
+  mat4 worldToIndex;
+  mat4 gradientToWorld;   // inverse transpose of the linear part (upper 3x3 used)
+  vec4 eye;               // ray origin (perspective) or view-plane centre (orthographic)
+  vec4 camRight;          // scaled by the view-plane width at unit distance (or ortho width)
+  vec4 camUp;             // scaled by the view-plane height
+  vec4 camForward;
+  vec4 background;
+  vec4 tfRange;           // lo, hi, (n - 1) / (hi - lo), n
+  vec4 valueMap;          // physical value = texel * valueMap.x + valueMap.y
+  vec4 march;             // dt (mm), dt / opacity unit distance, early termination, orthographic
+  vec4 shadingCoeffs;     // ambient, diffuse, specular, shininess
+  ivec4 dims;             // volume dimensions, skip block edge (voxels)
+  ivec4 imageSize;        // width, height
+  ivec4 skipDims;         // occupancy grid dimensions
+} P;
