@@ -4,6 +4,7 @@ add_library(easel_data
   volume.cpp
   camera.cpp
   image.cpp
+  volume_report.cpp
 )
 target_include_directories(easel_data PUBLIC ${EASEL_ROOT})
 target_link_libraries(easel_data PUBLIC glm::glm)

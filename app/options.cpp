@@ -1,0 +1,74 @@
+#include "app/options.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdlib>
+#include <regex>
+
+#include "data/error.h"
+#include "renderer/gl/objects.h"
+
+namespace easel::app {
+
+void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o) {
+  cmd.add_option("--size", o.size, "Image size WxH (e.g. 512x512)");
+  cmd.add_option("--step", o.step, "Sample step in units of the smallest voxel spacing");
+  cmd.add_option("--kernel", o.kernel, "Reconstruction: nearest, trilinear or tricubic");
+  cmd.add_flag("--shading,!--no-shading", o.shading, "Blinn-Phong gradient shading");
+  cmd.add_flag("--no-skip", o.noSkip, "Disable empty-space skipping");
+  cmd.add_option("--skip-block", o.skipBlock, "Empty-space skipping block edge in voxels");
+  cmd.add_option("--early-termination", o.earlyTermination,
+                 "Stop a ray when its opacity reaches this (1 = never)");
+  cmd.add_option("--backend", o.backend,
+                 "GL backend: auto, egl-device, egl-surfaceless, osmesa, glfw "
+                 "(default: $EASEL_GL_BACKEND or auto)");
+  cmd.add_option("--gpu-budget", o.gpuBudgetMiB,
+                 "GPU memory budget in MiB (software GL has no memory query)");
+}
+
+void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
+  if (!o.size.empty()) {
+    static const std::regex re(R"((\d{1,5})x(\d{1,5}))");
+    std::smatch m;
+    if (!std::regex_match(o.size, m, re))
+      throw Error("--size '" + o.size + "': expected WIDTHxHEIGHT, e.g. 512x512");
+    s.width = std::stoi(m[1]);
+    s.height = std::stoi(m[2]);
+    if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
+      throw Error("--size '" + o.size + "': each side must be 1..16384 pixels");
+  }
+  if (o.step) {
+    if (!(*o.step > 0.0) || *o.step > 64.0)
+      throw Error("--step " + std::to_string(*o.step) + ": must be in (0, 64] voxels");
+    s.step = *o.step;
+  }
+  if (!o.kernel.empty()) {
+    const auto k = kernelFromName(o.kernel);
+    if (!k) throw Error("--kernel '" + o.kernel + "': expected nearest, trilinear or tricubic");
+    s.kernel = *k;
+  }
+  if (o.shading) s.shading = *o.shading;
+  if (o.noSkip) s.emptySpaceSkipping = false;
+  if (o.skipBlock) {
+    if (*o.skipBlock < 1 || *o.skipBlock > 256)
+      throw Error("--skip-block " + std::to_string(*o.skipBlock) + ": must be 1..256 voxels");
+    s.skipBlock = *o.skipBlock;
+  }
+  if (o.earlyTermination) {
+    if (!(*o.earlyTermination > 0.0 && *o.earlyTermination <= 1.0))
+      throw Error("--early-termination must be in (0, 1]");
+    s.earlyTermination = *o.earlyTermination;
+  }
+}
+
+gl::Backend backendFromOptions(const CommonRenderOptions& o) {
+  return o.backend.empty() ? gl::Backend::Auto : gl::parseBackend(o.backend);
+}
+
+void applyGpuBudget(const CommonRenderOptions& o) {
+  if (!o.gpuBudgetMiB) return;
+  if (!(*o.gpuBudgetMiB > 0.0)) throw Error("--gpu-budget must be a positive number of MiB");
+  gl::setGpuBudget(std::size_t(*o.gpuBudgetMiB * 1024.0 * 1024.0));
+}
+
+}  // namespace easel::app

@@ -1,0 +1,33 @@
+#pragma once
+// Rendering options shared by `render` and `view`.
+#include <optional>
+#include <string>
+
+#include "data/scene/scene.h"
+#include "renderer/gl/context.h"
+
+namespace CLI {
+class App;
+}
+
+namespace easel::app {
+
+struct CommonRenderOptions {
+  std::string size;                  // "WxH"
+  std::optional<double> step;
+  std::string kernel;
+  std::optional<bool> shading;
+  bool noSkip = false;
+  std::optional<int> skipBlock;
+  std::optional<double> earlyTermination;
+  std::string backend;
+  std::optional<double> gpuBudgetMiB;
+};
+
+void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o);
+// Options given on the command line override the scene's render settings.
+void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s);
+gl::Backend backendFromOptions(const CommonRenderOptions& o);
+void applyGpuBudget(const CommonRenderOptions& o);
+
+}  // namespace easel::app

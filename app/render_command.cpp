@@ -1,0 +1,123 @@
+// easel render INPUT -o out.png: a scene file, a study (file or DICOM directory) or a phantom,
+// drawn headlessly by the GPU raycaster (or by the CPU reference with --reference).
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "data/error.h"
+#include "data/io/load_volume.h"
+#include "renderer/frame_setup.h"
+#include "renderer/gl/context.h"
+#include "renderer/gl/objects.h"
+#include "renderer/raycast/gpu_raycaster.h"
+#include "renderer/reference/reference_raycaster.h"
+
+namespace easel::app {
+
+namespace {
+
+struct RenderOptions {
+  std::string input;
+  std::string output;
+  std::string preset;
+  std::string series;
+  std::string dumpShaders;
+  std::string statsFile;
+  bool reference = false;
+  bool explain = false;
+  CommonRenderOptions common;
+};
+
+void run(const RenderOptions& o) {
+  Scene scene = sceneForInput(o.input);
+  if (!o.series.empty())
+    for (auto& v : scene.volumes) v.series = o.series;
+  if (!o.preset.empty())
+    for (auto& v : scene.volumes) v.transferFunction = o.preset;
+  applyCommonOptions(o.common, scene.render);
+  std::string output = o.output.empty() ? scene.output : o.output;
+  if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
+
+  Frame frame = prepareFrame(scene);
+  for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+
+  Image image;
+  std::string device;
+  double ms = 0.0;
+  std::uint64_t samples = 0;
+  std::string variant;
+  if (o.reference) {
+    ReferenceStats stats;
+    const auto t0 = std::chrono::steady_clock::now();
+    image = renderReference(frame.job, &stats);
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    samples = stats.samples;
+    device = "CPU reference (double precision)";
+    variant = "reference";
+  } else {
+    auto ctx = gl::createHeadlessContext(backendFromOptions(o.common));
+    applyGpuBudget(o.common);
+    GpuRaycaster raycaster;
+    if (!o.dumpShaders.empty()) raycaster.setShaderDumpDir(o.dumpShaders);
+    RaycastStats stats;
+    const auto t0 = std::chrono::steady_clock::now();
+    image = raycaster.render(frame.job, &stats);
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    samples = stats.samples;
+    device = ctx->description();
+    variant = stats.key.name();
+    if (o.explain) {
+      std::printf("shader key:  %s\n", stats.key.name().c_str());
+      for (const auto& [name, value] : stats.key.defines())
+        std::printf("  #define %s %s\n", name.c_str(), value.c_str());
+      std::printf("variants compiled:\n");
+      for (const auto& v : raycaster.compiledVariants()) std::printf("  %s\n", v.c_str());
+      std::printf("GPU allocations (live):\n");
+      for (const auto& a : gl::liveAllocations())
+        std::printf("  %10zu bytes  %-10s %s\n", a.bytes, a.kind.c_str(), a.label.c_str());
+      std::printf("  %10zu bytes  total\n", gl::liveAllocationBytes());
+    }
+  }
+  writeImage(image, output);
+  std::fprintf(stderr, "easel: %s -> %s (%dx%d, %s, %.1f ms, %llu samples, %s)\n",
+               o.input.c_str(), output.c_str(), image.width, image.height, variant.c_str(), ms,
+               (unsigned long long)samples, device.c_str());
+  if (!o.statsFile.empty()) {
+    std::ofstream s(o.statsFile);
+    s << "{\"input\": \"" << o.input << "\", \"output\": \"" << output << "\", \"width\": "
+      << image.width << ", \"height\": " << image.height << ", \"ms\": " << ms
+      << ", \"samples\": " << samples << ", \"variant\": \"" << variant << "\", \"device\": \""
+      << device << "\"}\n";
+    if (!s) throw Error(o.statsFile + ": cannot write the stats file");
+  }
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, int& exitCode) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene, study or phantom to an image");
+  cmd->add_option("input", o->input,
+                  "scene.json, a volume file, a DICOM directory, or phantom:torso|vessels|partial-volume")
+      ->required();
+  cmd->add_option("-o,--output", o->output, "Output image (PNG)");
+  cmd->add_option("--preset", o->preset, "Transfer-function preset for the volume (e.g. ct-bone)");
+  cmd->add_option("--series", o->series, "DICOM SeriesInstanceUID to load from a directory");
+  cmd->add_flag("--reference", o->reference, "Render with the CPU reference instead of the GPU");
+  cmd->add_flag("--explain", o->explain,
+                "Print the shader key, compiled variants and live GPU allocations");
+  cmd->add_option("--dump-shaders", o->dumpShaders, "Write every assembled shader variant here");
+  cmd->add_option("--stats", o->statsFile, "Write timing and sample counts as JSON");
+  addCommonRenderOptions(*cmd, o->common);
+  cmd->callback([o, &exitCode] {
+    run(*o);
+    exitCode = 0;
+  });
+}
+
+}  // namespace easel::app

@@ -1,0 +1,107 @@
+#include "data/volume_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+namespace easel {
+
+Histogram computeHistogram(const Volume& v, int bins) {
+  Histogram h;
+  const ValueRange r = v.valueRange();
+  h.lo = r.min;
+  h.hi = r.max > r.min ? r.max : r.min + 1.0;
+  h.counts.assign(std::size_t(std::max(bins, 1)), 0);
+  const auto& d = v.dims();
+  const double scale = double(h.counts.size()) / (h.hi - h.lo);
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) {
+        const double x = v.value(i, j, k);
+        if (!std::isfinite(x)) continue;
+        const auto b = std::size_t(std::clamp((x - h.lo) * scale, 0.0, double(bins - 1)));
+        ++h.counts[b];
+      }
+  return h;
+}
+
+std::string orientationCode(const Volume& v) {
+  static const char* pos = "LPS";
+  static const char* neg = "RAI";
+  std::string code;
+  for (int a = 0; a < 3; ++a) {
+    const glm::dvec3 c = glm::normalize(glm::dvec3(v.voxelToWorld[a]));
+    int best = 0;
+    for (int w = 1; w < 3; ++w)
+      if (std::abs(c[w]) > std::abs(c[best])) best = w;
+    code += c[best] >= 0.0 ? pos[best] : neg[best];
+  }
+  return code;
+}
+
+std::string formatHistogram(const Histogram& h, int width) {
+  std::ostringstream out;
+  const double peak = double(*std::max_element(h.counts.begin(), h.counts.end()));
+  const double binWidth = (h.hi - h.lo) / double(h.counts.size());
+  char line[160];
+  for (std::size_t b = 0; b < h.counts.size(); ++b) {
+    const double c = double(h.counts[b]);
+    const int bar = c > 0 ? std::max(1, int(width * std::log1p(c) / std::log1p(peak))) : 0;
+    std::snprintf(line, sizeof line, "  %10.1f .. %10.1f %12llu ", h.lo + b * binWidth,
+                  h.lo + (b + 1) * binWidth, (unsigned long long)h.counts[b]);
+    out << line << std::string(std::size_t(bar), '#') << "\n";
+  }
+  return out.str();
+}
+
+std::string describeVolume(const Volume& v) {
+  std::ostringstream out;
+  char buf[256];
+  const auto& d = v.dims();
+  out << "source:       " << v.source << "\n";
+  out << "dimensions:   " << d[0] << " x " << d[1] << " x " << d[2];
+  if (v.components() > 1) out << " x " << v.components() << " components";
+  out << "\n";
+  out << "voxel type:   " << voxelTypeName(v.type()) << "\n";
+  const glm::dvec3 s = v.spacing();
+  std::snprintf(buf, sizeof buf, "spacing:      %.6g x %.6g x %.6g mm\n", s.x, s.y, s.z);
+  out << buf;
+  const glm::dvec3 o(v.voxelToWorld[3]);
+  std::snprintf(buf, sizeof buf, "origin:       (%.6g, %.6g, %.6g) mm, centre of voxel 0, LPS\n",
+                o.x, o.y, o.z);
+  out << buf;
+  out << "orientation:  " << orientationCode(v) << " (voxel axes i, j, k point to these patient "
+      << "directions; world frame LPS";
+  if (v.frameNote != "LPS") out << ", converted from " << v.frameNote;
+  out << ")\n";
+  for (int a = 0; a < 3; ++a) {
+    const glm::dvec3 c = glm::dvec3(v.voxelToWorld[a]) / s[a];
+    std::snprintf(buf, sizeof buf, "  axis %c:     (%+.6f, %+.6f, %+.6f)\n", "ijk"[a], c.x, c.y,
+                  c.z);
+    out << buf;
+  }
+  const Bounds b = v.worldBounds();
+  std::snprintf(buf, sizeof buf,
+                "world bounds: x [%.2f, %.2f]  y [%.2f, %.2f]  z [%.2f, %.2f] mm\n", b.min.x,
+                b.max.x, b.min.y, b.max.y, b.min.z, b.max.z);
+  out << buf;
+  const ValueRange sr = v.storedRange(), pr = v.valueRange();
+  std::snprintf(buf, sizeof buf, "stored range: [%.6g, %.6g]\n", sr.min, sr.max);
+  out << buf;
+  std::snprintf(buf, sizeof buf, "rescale:      value = stored * %.6g + %.6g\n", v.rescaleSlope,
+                v.rescaleIntercept);
+  out << buf;
+  std::snprintf(buf, sizeof buf, "value range:  [%.6g, %.6g]%s\n", pr.min, pr.max,
+                v.rescaleIntercept <= -1000.0 ? " HU" : "");
+  out << buf;
+  if (v.nonFiniteCount() > 0)
+    out << "non-finite:   " << v.nonFiniteCount() << " NaN/Inf voxels (rendered transparent)\n";
+  for (const auto& w : v.warnings) out << "warning:      " << w << "\n";
+  out << "histogram (value, log-scaled bars):\n" << formatHistogram(computeHistogram(v, 24));
+  return out.str();
+}
+
+}  // namespace easel

@@ -1,0 +1,94 @@
+#include "renderer/frame_setup.h"
+
+#include <algorithm>
+
+#include "data/error.h"
+#include "data/io/load_volume.h"
+#include "data/phantom/phantom.h"
+
+namespace easel {
+
+Volume loadSceneVolume(const VolumeEntry& entry) {
+  Volume v;
+  if (!entry.phantom.empty()) {
+    v = makePhantom(entry.phantom, entry.phantomOptions);
+  } else {
+    LoadOptions options;
+    options.seriesUid = entry.series;
+    v = loadVolume(entry.file, options);
+  }
+  v.voxelToWorld = entry.transform * v.voxelToWorld;
+  return v;
+}
+
+TransferFunction defaultTransferFunction(const Volume& v) {
+  const ValueRange r = v.valueRange();
+  if (r.min <= -500.0) return presetTransferFunction("ct-bone");
+  // A ramp over the upper 70% of the range: the lowest values are usually background.
+  const double lo = r.min + 0.3 * (r.max - r.min), hi = std::max(r.max, lo + 1e-6);
+  return TransferFunction({{lo, {0.8, 0.6, 0.4, 0.0}},
+                           {lo + 0.5 * (hi - lo), {0.9, 0.8, 0.6, 0.1}},
+                           {hi, {1.0, 1.0, 1.0, 0.6}}},
+                          "default ramp");
+}
+
+TransferFunction resolveTransferFunction(const Scene& scene, const VolumeEntry& entry,
+                                         const Volume& volume) {
+  const std::string& name = entry.transferFunction;
+  if (name.empty()) return defaultTransferFunction(volume);
+  if (auto it = scene.transferFunctions.find(name); it != scene.transferFunctions.end()) {
+    const TransferFunctionSpec& spec = it->second;
+    TransferFunction tf = spec.preset.empty() ? TransferFunction(spec.points, spec.name)
+                                              : presetTransferFunction(spec.preset);
+    tf.opacityUnitDistance = spec.opacityUnitDistance;
+    return tf;
+  }
+  try {
+    return presetTransferFunction(name);
+  } catch (const Error& e) {
+    throw Error((entry.where.empty() ? scene.path : entry.where) + ": " + e.what());
+  }
+}
+
+Camera defaultCamera(const Volume& v) {
+  // LPS: the patient's front is -y; the camera stands there looking towards +y, head (+z) up.
+  return Camera::framing(v.worldBounds(), {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, 30.0);
+}
+
+Scene sceneForInput(const std::string& input) {
+  const std::filesystem::path p(input);
+  if (p.extension() == ".json") return loadScene(p, presetNames());
+  Scene scene;
+  VolumeEntry e;
+  if (input.rfind("phantom:", 0) == 0)
+    e.phantom = input.substr(8);
+  else
+    e.file = input;
+  e.where = input;
+  scene.volumes.push_back(e);
+  scene.path = input;
+  return scene;
+}
+
+Frame prepareFrame(const Scene& scene) {
+  if (scene.volumes.empty()) throw Error(scene.path + ": the scene has no volume to render");
+  if (scene.volumes.size() > 1)
+    throw Error(scene.path + ": the scene has " + std::to_string(scene.volumes.size()) +
+                " volumes; this build renders single-volume scenes only (multi-volume fusion "
+                "is not implemented yet)");
+  if (!scene.meshes.empty())
+    throw Error(scene.path + ": the scene has " + std::to_string(scene.meshes.size()) +
+                " meshes; drawing meshes is not implemented yet");
+  Frame f;
+  f.scene = scene;
+  f.volume = std::make_unique<Volume>(loadSceneVolume(scene.volumes[0]));
+  f.transferFunction = resolveTransferFunction(scene, scene.volumes[0], *f.volume);
+  f.job.volume = f.volume.get();
+  f.job.lut = f.transferFunction.bake(1024);
+  f.job.opacityUnitDistance = f.transferFunction.opacityUnitDistance;
+  f.job.camera = scene.camera ? *scene.camera : defaultCamera(*f.volume);
+  f.job.settings = scene.render;
+  return f;
+}
+
+}  // namespace easel
