@@ -2,6 +2,7 @@
 // A scene as the user wrote it: volumes, meshes, transfer functions, camera, render settings and
 // output. Plain data carrying where each entity came from (file, JSON path) so that later errors
 // can point back into the scene file. Loading the referenced files is data/io's job.
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -12,11 +13,15 @@
 
 #include "data/camera.h"
 #include "data/control_point.h"
+#include "data/error.h"
+#include "data/phantom/phantom_options.h"
 
 namespace easel {
 
 enum class Kernel { Nearest, Trilinear, TricubicBSpline };
+// The scene-file names: "nearest", "trilinear", "tricubic".
 const char* kernelName(Kernel k);
+std::optional<Kernel> kernelFromName(const std::string& name);
 
 struct RenderSettings {
   int width = 512;
@@ -27,7 +32,9 @@ struct RenderSettings {
   bool emptySpaceSkipping = true;
   int skipBlock = 8;                    // voxels per min/max cell edge
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
-  double earlyTermination = 0.99;       // stop when accumulated opacity reaches this (1: never)
+  // Stop a ray when its opacity reaches this (1: never). 1 - 1/255: what is left behind cannot
+  // change an 8-bit pixel by more than one level (VTK uses the same threshold).
+  double earlyTermination = 1.0 - 1.0 / 255.0;
 };
 
 struct TransferFunctionSpec {
@@ -43,8 +50,11 @@ struct VolumeEntry {
   std::string phantom;                  // or a built-in phantom: "torso", "vessels", "partial-volume"
   std::string series;                   // optional DICOM SeriesInstanceUID to pick
   glm::dmat4 transform{1.0};            // applied after the file's own voxel-to-world
-  std::string transferFunction;         // name in Scene::transferFunctions, or a preset name
+  std::string transferFunction;         // name in Scene::transferFunctions, or a preset name;
+                                        // empty: the renderer's default for the data
+  PhantomOptions phantomOptions;        // phantoms only (dims, spacing, seed, noise...)
   std::string where;
+  std::string transferFunctionWhere;    // of the "transfer_function" value, for resolver errors
 };
 
 struct MeshEntry {
@@ -62,8 +72,62 @@ struct Scene {
   std::map<std::string, TransferFunctionSpec> transferFunctions;
   std::optional<Camera> camera;         // absent: frame the first volume from the front (anterior)
   RenderSettings render;
-  std::string output;                   // default output file, may be empty
+  std::string output;                   // default output file as written (not resolved against
+                                        // the scene dir: rendering a checked-in scene must not
+                                        // write into the repository), may be empty
+  std::string description;              // free text; JSON has no comments
   std::string path;                     // the scene file itself, for messages and relative paths
+  std::string cameraWhere;
+  std::string renderWhere;
 };
+
+// A scene file that is valid JSON but not a valid scene, or not valid JSON at all. The message
+// reads "scene.json:14: /volumes/0/transform: expected 16 numbers, got 9" (syntax errors:
+// "scene.json:3:7: invalid JSON: ..."), so editors and terminals can jump to it.
+class SceneError : public Error {
+ public:
+  SceneError(std::string file, int line, std::string pointer, const std::string& what,
+             int column = 0);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }  // syntax errors only, else 0
+  const std::string& pointer() const { return pointer_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string pointer_;
+};
+
+// Parses a scene from JSON text. `sourceName` names the text in messages and `where` strings,
+// and relative volume/mesh paths resolve against its directory (lexically; nothing is opened).
+//
+// Transfer-function presets live in easel_tf, which easel_data must not link. Pass
+// presetNames() from tf/transfer_function.h to have preset references (a volume's
+// "transfer_function" that is not a scene TF, and {"preset": ...} entries) checked here with the
+// exact path and line; with an empty list they are accepted unchecked and the resolver must
+// report unknown ones using VolumeEntry::transferFunctionWhere / TransferFunctionSpec::where.
+// Throws SceneError.
+Scene parseScene(const std::string& text, const std::string& sourceName,
+                 const std::vector<std::string>& presetNames = {});
+// Reads and parses a scene file; InputError if it cannot be read, SceneError if it is invalid.
+Scene loadScene(const std::filesystem::path& path,
+                const std::vector<std::string>& presetNames = {});
+
+// JSON text of a scene. Volume/mesh paths are written relative to `baseDir` where possible
+// (the overload without it uses the directory of scene.path, i.e. where they were read from).
+std::string sceneToJson(const Scene& scene);
+std::string sceneToJson(const Scene& scene, const std::filesystem::path& baseDir);
+// Writes sceneToJson (paths relative to the target's directory) to a temporary file beside
+// `path` and renames it over `path`, so a crash never leaves a half-written scene. Refuses
+// (InputError) to replace an existing file that is not a scene (not a JSON object with a
+// "version" key), so a mistyped target cannot destroy a volume or an image.
+void saveScene(const Scene& scene, const std::filesystem::path& path);
+
+// Empty if the two scenes say the same thing, else the first difference ("volumes[0].transform").
+// Provenance (path, where strings) is ignored, as are camera parameters of the other projection
+// (fov_y of an orthographic camera), which the scene format does not store.
+std::string sceneDifference(const Scene& a, const Scene& b);
 
 }  // namespace easel
