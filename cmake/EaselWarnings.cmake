@@ -2,6 +2,11 @@
 function(easel_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
     -Wnon-virtual-dtor -Wno-missing-field-initializers)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12 reports -Wrestrict inside libstdc++'s std::string operator+ at -O2 (GCC bug
+    # 105651, a false positive): with -Werror it would fail any optimised build.
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(EASEL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -1,1 +1,6 @@
-# tests/app
+easel_add_test(NAME easel_cli_tests
+  SOURCES cli_test.cpp
+  LIBS easel_data
+  LABELS gpu)
+target_compile_definitions(easel_cli_tests PRIVATE EASEL_EXE="$<TARGET_FILE:easel>")
+add_dependencies(easel_cli_tests easel)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "data/error.h"
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
 #include "tests/raycast/gpu_fixture.h"
@@ -129,6 +130,35 @@ TEST_F(GpuVsReference, ProgramsAreCompiledOncePerKey) {
   gpu.render(job);
   EXPECT_EQ(gpu.compiledVariants(),
             (std::vector<std::string>{"raycast-trilinear", "raycast-trilinear-shaded"}));
+}
+
+}  // namespace
+}  // namespace easel
+
+namespace easel {
+namespace {
+
+TEST_F(GpuVsReference, VolumeBeyondTheTextureLimitIsRefusedNamingTheLimit) {
+  Volume v({2049, 2, 2}, VoxelType::U8);
+  RenderJob job = test::blobJob(v, 8);
+  GpuRaycaster gpu;
+  try {
+    gpu.render(job);
+    FAIL() << "a 2049-voxel axis must exceed GL_MAX_3D_TEXTURE_SIZE here";
+  } catch (const LimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("GL_MAX_3D_TEXTURE_SIZE"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(GpuVsReference, AOneVoxelThickVolumeRendersLikeTheReference) {
+  Volume v({24, 24, 1}, VoxelType::F32);
+  for (int j = 0; j < 24; ++j)
+    for (int i = 0; i < 24; ++i) v.setStored(i, j, 0, 10.0 * i);
+  RenderJob job = test::blobJob(v, 32);
+  job.camera = Camera::framing(v.worldBounds(), {0.2, 0.1, 1.0}, {0.0, 1.0, 0.0}, 30.0);
+  GpuRaycaster gpu;
+  EXPECT_LT(compareImages(gpu.render(job), renderReference(job)).maxError, 2e-2);
 }
 
 }  // namespace

@@ -1,0 +1,162 @@
+// The easel executable as a user runs it: success paths write what they say, and every bad input
+// ends with a non-zero exit and a message that names the input and the problem.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "data/io/load_volume.h"
+#include "tests/support/data_root.h"
+
+namespace easel {
+namespace {
+
+struct Run {
+  int exitCode;
+  std::string output;  // stdout and stderr
+};
+
+Run easel(const std::string& args) {
+  const std::string cmd = std::string(EASEL_EXE) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe.get())) > 0) out.append(buf.data(), n);
+  const int status = pclose(pipe.release());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::filesystem::path scratch(const std::string& name) {
+  return test::outputDir() / ("cli-" + name);
+}
+
+TEST(Cli, RendersAPhantomToPng) {
+  const auto out = scratch("torso.png");
+  std::filesystem::remove(out);
+  const Run r = easel("render phantom:torso -o " + out.string() + " --size 64x48 --step 1");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const Image img = readImage(out);
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.height, 48);
+}
+
+TEST(Cli, ExplainListsKeyVariantsAndAllocations) {
+  const Run r = easel("render phantom:vessels -o " + scratch("explain.png").string() +
+                      " --size 32x32 --explain --kernel tricubic --shading");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("raycast-tricubic-shaded-skip"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("#define KERNEL_TRICUBIC"), std::string::npos);
+  EXPECT_NE(r.output.find("volume voxels"), std::string::npos);
+  EXPECT_NE(r.output.find("occupancy"), std::string::npos);
+}
+
+TEST(Cli, ASingleVolumeWithoutSkippingAllocatesNoOccupancyGrid) {
+  const Run r = easel("render phantom:vessels -o " + scratch("noskip.png").string() +
+                      " --size 32x32 --explain --no-skip");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("occupancy"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("EMPTY_SPACE_SKIPPING"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DumpShadersWritesTheAssembledVariant) {
+  const auto dir = scratch("shaders");
+  std::filesystem::remove_all(dir);
+  const Run r = easel("render phantom:torso -o " + scratch("dump.png").string() +
+                      " --size 16x16 --dump-shaders " + dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream f(dir / "raycast-trilinear-skip.comp");
+  ASSERT_TRUE(f.good());
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("#version 450", 0), 0u);
+  EXPECT_NE(text.find("#define KERNEL_TRILINEAR"), std::string::npos);
+}
+
+TEST(Cli, ReferenceRendererIsSelectable) {
+  const Run r = easel("render phantom:partial-volume -o " + scratch("ref.png").string() +
+                      " --size 24x24 --reference");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("CPU reference"), std::string::npos);
+}
+
+TEST(Cli, InfoOfAPhantomPrintsGeometryValuesAndHistogram) {
+  const Run r = easel("info phantom:torso");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* s : {"dimensions:", "voxel type:", "spacing:", "world bounds:", "orientation:",
+                        "value range:", "rescale:", "histogram"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s;
+}
+
+TEST(Cli, ViewerWindowShowsWhatTheHeadlessRendererDraws) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const auto shot = scratch("view.png"), headless = scratch("headless.png");
+  const std::string cmd = std::string("xvfb-run -a -s '-screen 0 640x480x24' ") + EASEL_EXE +
+                          " view phantom:torso --size 64x64 --screenshot " + shot.string() +
+                          " --exit > " + scratch("view.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << scratch("view.log");
+  const Run h = easel("render phantom:torso --size 64x64 -o " + headless.string());
+  ASSERT_EQ(h.exitCode, 0) << h.output;
+  const ImageError e = compareImages(readImage(shot), readImage(headless));
+  EXPECT_LE(e.maxError, 1.0 / 255.0);
+}
+
+struct BadInput {
+  const char* what;
+  std::string args;
+  std::string mustMention;
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, FailsWithAClearMessage) {
+  const Run r = easel(GetParam().args);
+  EXPECT_NE(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(GetParam().mustMention), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const auto p = scratch(name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(
+        BadInput{"missing file", "render /nonexistent/study.nii -o /tmp/x.png", "/nonexistent"},
+        BadInput{"unknown extension", "info " + writeFile("volume.xyz", "hello"), "volume.xyz"},
+        BadInput{"malformed scene", "render " + writeFile("bad.json", "{\"version\": 1,,}") +
+                                        " -o /tmp/x.png",
+                 "bad.json"},
+        BadInput{"unknown preset", "render phantom:torso --preset ct-nonsense -o /tmp/x.png",
+                 "ct-nonsense"},
+        BadInput{"unknown phantom", "render phantom:dragon -o /tmp/x.png", "dragon"},
+        BadInput{"bad size", "render phantom:torso --size 12by12 -o /tmp/x.png", "--size"},
+        BadInput{"zero step", "render phantom:torso --step 0 -o /tmp/x.png", "--step"},
+        BadInput{"bad kernel", "render phantom:torso --kernel cubic -o /tmp/x.png", "--kernel"},
+        BadInput{"no output", "render phantom:torso", "output"},
+        BadInput{"budget exceeded",
+                 "render phantom:torso --gpu-budget 1 -o " + scratch("budget.png").string(),
+                 "budget"},
+        BadInput{"several volumes",
+                 "render " +
+                     writeFile("two.json", R"({"version": 1, "volumes": [{"phantom": "torso"},
+                                                {"phantom": "vessels"}]})") +
+                     " -o /tmp/x.png",
+                 "single-volume"},
+        BadInput{"bad backend", "render phantom:torso --backend vulkan -o /tmp/x.png",
+                 "vulkan"}),
+    [](const auto& info) {
+      std::string n = info.param.what;
+      for (char& ch : n)
+        if (ch == ' ') ch = '_';
+      return n;
+    });
+
+}  // namespace
+}  // namespace easel
