@@ -14,7 +14,8 @@ void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o) {
   cmd.add_option("--size", o.size, "Image size WxH (e.g. 512x512)");
   cmd.add_option("--step", o.step, "Sample step in units of the smallest voxel spacing");
   cmd.add_option("--kernel", o.kernel, "Reconstruction: nearest, trilinear or tricubic");
-  cmd.add_flag("--shading,!--no-shading", o.shading, "Blinn-Phong gradient shading");
+  cmd.add_flag("--shading", o.shading, "Blinn-Phong gradient shading");
+  cmd.add_flag("--no-shading", o.noShading, "No shading (overrides the scene)");
   cmd.add_flag("--no-skip", o.noSkip, "Disable empty-space skipping");
   cmd.add_option("--skip-block", o.skipBlock, "Empty-space skipping block edge in voxels");
   cmd.add_option("--early-termination", o.earlyTermination,
@@ -47,7 +48,9 @@ void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
     if (!k) throw Error("--kernel '" + o.kernel + "': expected nearest, trilinear or tricubic");
     s.kernel = *k;
   }
-  if (o.shading) s.shading = *o.shading;
+  if (o.shading && o.noShading) throw Error("--shading and --no-shading contradict each other");
+  if (o.shading) s.shading = true;
+  if (o.noShading) s.shading = false;
   if (o.noSkip) s.emptySpaceSkipping = false;
   if (o.skipBlock) {
     if (*o.skipBlock < 1 || *o.skipBlock > 256)

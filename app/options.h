@@ -16,7 +16,8 @@ struct CommonRenderOptions {
   std::string size;                  // "WxH"
   std::optional<double> step;
   std::string kernel;
-  std::optional<bool> shading;
+  bool shading = false;    // --shading / --no-shading override the scene when given
+  bool noShading = false;
   bool noSkip = false;
   std::optional<int> skipBlock;
   std::optional<double> earlyTermination;

@@ -19,12 +19,19 @@ struct Allocation {
 std::vector<Allocation> liveAllocations();
 std::size_t liveAllocationBytes();
 
+// GPU memory budget in bytes (0 = unlimited, the default). Software GL has no memory query, so
+// this is a setting (--gpu-budget): an allocation that would take liveAllocationBytes() above it
+// throws easel::LimitError naming the budget, the live bytes and the request, before any GL call.
+void setGpuBudget(std::size_t bytes);
+std::size_t gpuBudget();
+
 class Texture {
  public:
   Texture() = default;
   // glCreateTextures(target) + glTextureStorage{1,2,3}D; label and bytes go to the registry.
-  // Throws easel::LimitError when a dimension exceeds the GL limit (naming it) or on
-  // GL_OUT_OF_MEMORY.
+  // One mip level. Throws easel::LimitError when a dimension exceeds the GL limit (naming it and
+  // the request, checked before calling GL), when the budget would be exceeded, or on
+  // GL_OUT_OF_MEMORY; easel::Error on other GL errors (e.g. a bad format).
   static Texture create3D(GLenum internalFormat, int w, int h, int d, std::size_t bytes,
                           std::string label);
   static Texture create2D(GLenum internalFormat, int w, int h, std::size_t bytes,
@@ -46,7 +53,8 @@ class Texture {
 class Buffer {
  public:
   Buffer() = default;
-  // glCreateBuffers + glNamedBufferStorage(bytes, data, flags).
+  // glCreateBuffers + glNamedBufferStorage(bytes, data, flags). Budget and GL_OUT_OF_MEMORY
+  // throw easel::LimitError.
   static Buffer create(std::size_t bytes, const void* data, GLbitfield flags, std::string label);
   ~Buffer();
   Buffer(Buffer&& o) noexcept;

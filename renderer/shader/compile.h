@@ -1,5 +1,12 @@
 #pragma once
-// Compiling assembled GLSL into GL programs.
+// Compiling assembled GLSL into GL programs. Needs a current context (gl/context.h).
+//
+//   auto ctx = easel::gl::createHeadlessContext();
+//   auto src = easel::shader::assemble("raycast.comp.glsl", {{"EASEL_TRICUBIC", "1"}},
+//                                      easel::shader::directoryLoader(
+//                                          easel::shader::defaultShaderDir()));
+//   easel::gl::Program p = easel::shader::compileCompute(src, "raycast");
+#include <map>
 #include <string>
 
 #include "renderer/gl/objects.h"
@@ -10,5 +17,9 @@ namespace easel::shader {
 // Compiles and links a compute program. On failure throws easel::Error whose message holds
 // `name` and the driver log mapped to file(line) by mapLog().
 gl::Program compileCompute(const AssembledSource& source, const std::string& name);
+
+// assemble() from defaultShaderDir() + compileCompute(), named after the entry file.
+gl::Program buildCompute(const std::string& entryFile,
+                         const std::map<std::string, std::string>& defines = {});
 
 }  // namespace easel::shader

@@ -1,0 +1,121 @@
+#include "data/scene/scene.h"
+
+#include <utility>
+
+namespace easel {
+
+namespace {
+std::string composeMessage(const std::string& file, int line, int column,
+                           const std::string& pointer, const std::string& what) {
+  std::string m = file + ":" + std::to_string(line);
+  if (column > 0) m += ":" + std::to_string(column);
+  m += ": ";
+  if (!pointer.empty()) m += pointer + ": ";
+  return m + what;
+}
+
+// Collects the first difference; later comparisons are skipped once one is found.
+class Differ {
+ public:
+  template <class T>
+  void operator()(const std::string& what, const T& a, const T& b) {
+    if (first_.empty() && !(a == b)) first_ = what;
+  }
+  const std::string& first() const { return first_; }
+
+ private:
+  std::string first_;
+};
+
+void compareCamera(Differ& d, const Camera& a, const Camera& b) {
+  d("camera.eye", a.eye, b.eye);
+  d("camera.target", a.target, b.target);
+  d("camera.up", a.up, b.up);
+  d("camera.orthographic", a.orthographic, b.orthographic);
+  if (a.orthographic && b.orthographic) d("camera.ortho_height", a.orthoHeight, b.orthoHeight);
+  if (!a.orthographic && !b.orthographic) d("camera.fov_y", a.fovYDegrees, b.fovYDegrees);
+}
+
+void compareRender(Differ& d, const RenderSettings& a, const RenderSettings& b) {
+  d("render.size", std::pair(a.width, a.height), std::pair(b.width, b.height));
+  d("render.step", a.step, b.step);
+  d("render.kernel", a.kernel, b.kernel);
+  d("render.shading", a.shading, b.shading);
+  d("render.empty_space_skipping", a.emptySpaceSkipping, b.emptySpaceSkipping);
+  d("render.skip_block", a.skipBlock, b.skipBlock);
+  d("render.background", a.background, b.background);
+  d("render.early_termination", a.earlyTermination, b.earlyTermination);
+}
+}  // namespace
+
+SceneError::SceneError(std::string file, int line, std::string pointer, const std::string& what,
+                       int column)
+    : Error(composeMessage(file, line, column, pointer, what)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      pointer_(std::move(pointer)) {}
+
+const char* kernelName(Kernel k) {
+  switch (k) {
+    case Kernel::Nearest: return "nearest";
+    case Kernel::Trilinear: return "trilinear";
+    case Kernel::TricubicBSpline: return "tricubic";
+  }
+  return "?";
+}
+
+std::optional<Kernel> kernelFromName(const std::string& name) {
+  for (Kernel k : {Kernel::Nearest, Kernel::Trilinear, Kernel::TricubicBSpline})
+    if (name == kernelName(k)) return k;
+  return std::nullopt;
+}
+
+std::string sceneDifference(const Scene& a, const Scene& b) {
+  Differ d;
+  d("version", a.version, b.version);
+  d("volumes.size", a.volumes.size(), b.volumes.size());
+  for (std::size_t i = 0; i < a.volumes.size() && i < b.volumes.size(); ++i) {
+    const VolumeEntry& x = a.volumes[i];
+    const VolumeEntry& y = b.volumes[i];
+    const std::string p = "volumes[" + std::to_string(i) + "].";
+    d(p + "file", x.file, y.file);
+    d(p + "phantom", x.phantom, y.phantom);
+    d(p + "series", x.series, y.series);
+    d(p + "transform", x.transform, y.transform);
+    d(p + "transfer_function", x.transferFunction, y.transferFunction);
+    if (!x.phantom.empty()) d(p + "phantom options", x.phantomOptions, y.phantomOptions);
+  }
+  d("meshes.size", a.meshes.size(), b.meshes.size());
+  for (std::size_t i = 0; i < a.meshes.size() && i < b.meshes.size(); ++i) {
+    const std::string p = "meshes[" + std::to_string(i) + "].";
+    d(p + "file", a.meshes[i].file, b.meshes[i].file);
+    d(p + "transform", a.meshes[i].transform, b.meshes[i].transform);
+    d(p + "color", a.meshes[i].color, b.meshes[i].color);
+  }
+  d("transfer_functions.size", a.transferFunctions.size(), b.transferFunctions.size());
+  for (const auto& [name, x] : a.transferFunctions) {
+    const auto it = b.transferFunctions.find(name);
+    const std::string p = "transfer_functions[" + name + "]";
+    if (it == b.transferFunctions.end()) {
+      d(p, true, false);
+      continue;
+    }
+    const TransferFunctionSpec& y = it->second;
+    d(p + ".preset", x.preset, y.preset);
+    d(p + ".opacity_unit_distance", x.opacityUnitDistance, y.opacityUnitDistance);
+    d(p + ".points.size", x.points.size(), y.points.size());
+    for (std::size_t k = 0; k < x.points.size() && k < y.points.size(); ++k) {
+      d(p + ".points[" + std::to_string(k) + "]", x.points[k].value, y.points[k].value);
+      d(p + ".points[" + std::to_string(k) + "]", x.points[k].rgba, y.points[k].rgba);
+    }
+  }
+  d("camera", a.camera.has_value(), b.camera.has_value());
+  if (a.camera && b.camera) compareCamera(d, *a.camera, *b.camera);
+  compareRender(d, a.render, b.render);
+  d("output", a.output, b.output);
+  d("description", a.description, b.description);
+  return d.first();
+}
+
+}  // namespace easel
