@@ -20,6 +20,8 @@ void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o) {
   cmd.add_option("--skip-block", o.skipBlock, "Empty-space skipping block edge in voxels");
   cmd.add_option("--early-termination", o.earlyTermination,
                  "Stop a ray when its opacity reaches this (1 = never)");
+  cmd.add_option("--opacity-correction", o.opacityCorrection,
+                 "Opacity correction for the step: table (per TF entry) or per-sample");
   cmd.add_option("--backend", o.backend,
                  "GL backend: auto, egl-device, egl-surfaceless, osmesa, glfw "
                  "(default: $EASEL_GL_BACKEND or auto)");
@@ -56,6 +58,13 @@ void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
     if (*o.skipBlock < 1 || *o.skipBlock > 256)
       throw Error("--skip-block " + std::to_string(*o.skipBlock) + ": must be 1..256 voxels");
     s.skipBlock = *o.skipBlock;
+  }
+  if (!o.opacityCorrection.empty()) {
+    const auto c = opacityCorrectionFromName(o.opacityCorrection);
+    if (!c)
+      throw Error("--opacity-correction '" + o.opacityCorrection +
+                  "': expected table or per-sample");
+    s.opacityCorrection = *c;
   }
   if (o.earlyTermination) {
     if (!(*o.earlyTermination > 0.0 && *o.earlyTermination <= 1.0))

@@ -21,6 +21,7 @@ struct CommonRenderOptions {
   bool noSkip = false;
   std::optional<int> skipBlock;
   std::optional<double> earlyTermination;
+  std::string opacityCorrection;
   std::string backend;
   std::optional<double> gpuBudgetMiB;
 };

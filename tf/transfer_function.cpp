@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "data/error.h"
+#include "tf/opacity_correction.h"
 
 namespace easel {
 
@@ -70,6 +71,12 @@ double TfLut::maxOpacity(double a, double b) const {
   double m = 0.0;
   for (int i = i0; i <= i1; ++i) m = std::max(m, double(rgba[i].a));
   return m;
+}
+
+TfLut TfLut::withCorrectedOpacity(double stepInUnits) const {
+  TfLut out = *this;
+  for (auto& e : out.rgba) e.a = float(correctedOpacity(double(e.a), stepInUnits));
+  return out;
 }
 
 namespace {

@@ -25,6 +25,9 @@ struct TfLut {
   glm::dvec4 sample(double value) const;
   // Largest opacity the table can yield for any value in [a, b] (interpolation included).
   double maxOpacity(double a, double b) const;
+  // The table with every entry's opacity corrected for a step of `stepInUnits` opacity unit
+  // distances, in double precision (tf/opacity_correction.h).
+  TfLut withCorrectedOpacity(double stepInUnits) const;
 };
 
 class TransferFunction {

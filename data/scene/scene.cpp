@@ -43,6 +43,7 @@ void compareRender(Differ& d, const RenderSettings& a, const RenderSettings& b) 
   d("render.shading", a.shading, b.shading);
   d("render.empty_space_skipping", a.emptySpaceSkipping, b.emptySpaceSkipping);
   d("render.skip_block", a.skipBlock, b.skipBlock);
+  d("render.opacity_correction", a.opacityCorrection, b.opacityCorrection);
   d("render.background", a.background, b.background);
   d("render.early_termination", a.earlyTermination, b.earlyTermination);
 }
@@ -63,6 +64,16 @@ const char* kernelName(Kernel k) {
     case Kernel::TricubicBSpline: return "tricubic";
   }
   return "?";
+}
+
+const char* opacityCorrectionName(OpacityCorrection c) {
+  return c == OpacityCorrection::Table ? "table" : "per-sample";
+}
+
+std::optional<OpacityCorrection> opacityCorrectionFromName(const std::string& name) {
+  for (OpacityCorrection c : {OpacityCorrection::Table, OpacityCorrection::PerSample})
+    if (name == opacityCorrectionName(c)) return c;
+  return std::nullopt;
 }
 
 std::optional<Kernel> kernelFromName(const std::string& name) {

@@ -23,6 +23,14 @@ enum class Kernel { Nearest, Trilinear, TricubicBSpline };
 const char* kernelName(Kernel k);
 std::optional<Kernel> kernelFromName(const std::string& name);
 
+// Where the opacity correction for the step happens: once per TF table entry, in double
+// precision on the CPU (fast: what VTK does), or per sample after interpolation with the GLSL
+// log1p/expm1 series (exact for any TF shape, one log and one exp per sample).
+enum class OpacityCorrection { Table, PerSample };
+// The scene-file names: "table", "per-sample".
+const char* opacityCorrectionName(OpacityCorrection c);
+std::optional<OpacityCorrection> opacityCorrectionFromName(const std::string& name);
+
 struct RenderSettings {
   int width = 512;
   int height = 512;
@@ -31,6 +39,7 @@ struct RenderSettings {
   bool shading = false;                 // Blinn-Phong from central-difference gradients
   bool emptySpaceSkipping = true;
   int skipBlock = 8;                    // voxels per min/max cell edge
+  OpacityCorrection opacityCorrection = OpacityCorrection::Table;
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
   // Stop a ray when its opacity reaches this (1: never). 1 - 1/255: what is left behind cannot
   // change an 8-bit pixel by more than one level (VTK uses the same threshold).

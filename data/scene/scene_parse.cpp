@@ -362,7 +362,7 @@ Camera Reader::camera(const Json& j, const std::string& pointer) const {
 RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
   checkKeys(j, pointer,
             {"size", "step", "kernel", "shading", "empty_space_skipping", "skip_block",
-             "background", "early_termination"});
+             "opacity_correction", "background", "early_termination"});
   RenderSettings r;
   if (const Json* s = member(j, "size")) {
     const std::string p = at(pointer, "size");
@@ -387,6 +387,16 @@ RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
     r.emptySpaceSkipping = boolean(*s, at(pointer, "empty_space_skipping"));
   if (const Json* s = member(j, "skip_block"))
     r.skipBlock = int(integer(*s, at(pointer, "skip_block"), 1, 256));
+  if (const Json* c = member(j, "opacity_correction")) {
+    const std::string p = at(pointer, "opacity_correction");
+    const std::string name = string(*c, p);
+    const auto mode = opacityCorrectionFromName(name);
+    const std::vector<std::string> names = {"table", "per-sample"};
+    if (!mode)
+      fail(p, "unknown opacity correction '" + name + "'" + suggestion(name, names) +
+                  " (known: " + join(names) + ")");
+    r.opacityCorrection = *mode;
+  }
   if (const Json* s = member(j, "background")) r.background = rgba(*s, at(pointer, "background"));
   if (const Json* s = member(j, "early_termination"))
     r.earlyTermination = number(*s, at(pointer, "early_termination"), {0.0, 1.0, true});

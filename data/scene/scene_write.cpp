@@ -125,6 +125,7 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   e["shading"] = r.shading;
   e["empty_space_skipping"] = r.emptySpaceSkipping;
   e["skip_block"] = r.skipBlock;
+  e["opacity_correction"] = opacityCorrectionName(r.opacityCorrection);
   e["background"] = vec(r.background);
   e["early_termination"] = r.earlyTermination;
   j["render"] = e;

@@ -119,7 +119,9 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   const ShaderKey key = shaderKeyFor(s);
   const gl::Program& prog = program(key);
   VolumeUpload& vu = upload(vol);
-  uploadTf(job.lut);
+  const double stepInUnits = job.worldStep() / job.opacityUnitDistance;
+  const TfLut& lut = key.opacityPerSample ? job.lut : job.lut.withCorrectedOpacity(stepInUnits);
+  uploadTf(lut);
   if (key.emptySpaceSkipping) uploadOccupancy(vu, job.lut, s.skipBlock);
 
   // Parameters (float on the GPU; the camera frame is built in double first).

@@ -11,6 +11,7 @@ std::map<std::string, std::string> ShaderKey::defines() const {
   }
   if (shading) d["SHADING"] = "1";
   if (emptySpaceSkipping) d["EMPTY_SPACE_SKIPPING"] = "1";
+  if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
   return d;
 }
 
@@ -18,11 +19,13 @@ std::string ShaderKey::name() const {
   std::string n = std::string("raycast-") + kernelName(kernel);
   if (shading) n += "-shaded";
   if (emptySpaceSkipping) n += "-skip";
+  if (opacityPerSample) n += "-persample";
   return n;
 }
 
 ShaderKey shaderKeyFor(const RenderSettings& s) {
-  return {s.kernel, s.shading, s.emptySpaceSkipping};
+  return {s.kernel, s.shading, s.emptySpaceSkipping,
+          s.opacityCorrection == OpacityCorrection::PerSample};
 }
 
 }  // namespace easel

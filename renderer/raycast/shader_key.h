@@ -13,12 +13,13 @@ struct ShaderKey {
   Kernel kernel = Kernel::Trilinear;
   bool shading = false;
   bool emptySpaceSkipping = false;
+  bool opacityPerSample = false;
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
   friend bool operator<(const ShaderKey& a, const ShaderKey& b) {
-    return std::tie(a.kernel, a.shading, a.emptySpaceSkipping) <
-           std::tie(b.kernel, b.shading, b.emptySpaceSkipping);
+    return std::tie(a.kernel, a.shading, a.emptySpaceSkipping, a.opacityPerSample) <
+           std::tie(b.kernel, b.shading, b.emptySpaceSkipping, b.opacityPerSample);
   }
   friend bool operator==(const ShaderKey& a, const ShaderKey& b) = default;
 };

@@ -11,7 +11,7 @@
 #include <glm/matrix.hpp>
 
 #include "data/error.h"
-#include "renderer/reference/opacity.h"
+#include "tf/opacity_correction.h"
 #include "renderer/reference/ray_box.h"
 #include "renderer/reference/reconstruct.h"
 
@@ -29,6 +29,8 @@ double reconstruct(const Volume& v, Kernel kernel, const glm::dvec3& p) {
 }
 
 struct Prepared {
+  TfLut lut;                   // opacity already corrected when the job asks for Table
+  bool perSample;
   glm::dmat4 worldToIndex;
   glm::dmat3 gradientToWorld;  // inverse transpose of the linear part: index gradient -> world
   double dt;
@@ -43,6 +45,8 @@ Prepared prepare(const RenderJob& job) {
   p.gradientToWorld = glm::transpose(glm::dmat3(p.worldToIndex));
   p.dt = job.worldStep();
   p.stepInUnits = p.dt / job.opacityUnitDistance;
+  p.perSample = job.settings.opacityCorrection == OpacityCorrection::PerSample;
+  p.lut = p.perSample ? job.lut : job.lut.withCorrectedOpacity(p.stepInUnits);
   return p;
 }
 
@@ -68,8 +72,8 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
     ++r.samples;
     const double value = reconstruct(vol, kernel, p);
     if (!std::isfinite(value)) continue;  // kernel touched a NaN/Inf voxel: transparent
-    const glm::dvec4 c = job.lut.sample(value);
-    const double a = correctedOpacity(c.a, prep.stepInUnits);
+    const glm::dvec4 c = prep.lut.sample(value);
+    const double a = prep.perSample ? correctedOpacity(c.a, prep.stepInUnits) : c.a;
     if (a <= 0.0) continue;
     glm::dvec3 rgb(c);
     if (job.settings.shading) {

@@ -12,7 +12,7 @@ vec4 classify(float value) {
 }
 
 // GLSL has no log1p/expm1: third-order series near 0, where the naive 1 - pow(1 - a, s) loses
-// all precision in float (renderer/reference/opacity.h mirrors this in C++).
+// all precision in float (tf/opacity_correction.h mirrors this in C++).
 float log1pSmall(float x) {
   return abs(x) < 1e-3 ? x * (1.0 - x * (0.5 - x * (1.0 / 3.0))) : log(1.0 + x);
 }

@@ -1,7 +1,8 @@
 #version 450 core
 // Single-volume raycaster: one invocation per pixel. The image model is documented in
 // renderer/render_job.h and docs/architecture.md; renderer/reference implements it in double.
-// Specialised by the ShaderKey's defines: KERNEL_*, SHADING, EMPTY_SPACE_SKIPPING.
+// Specialised by the ShaderKey's defines: KERNEL_*, SHADING, EMPTY_SPACE_SKIPPING,
+// OPACITY_PER_SAMPLE.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "raycast/params.glsl"
@@ -39,13 +40,22 @@ void main() {
   if (span.y >= span.x) {
     int k = int(ceil(span.x / dt));
     int kEnd = int(floor(span.y / dt));
+#ifdef EMPTY_SPACE_SKIPPING
+    // The occupancy texel is read only when the ray enters another brick.
+    ivec3 brick = ivec3(-1);
+    bool occupied = false;
+#endif
     while (k <= kEnd) {
       float t = float(k) * dt;
       vec3 p = o + d * t;
 #ifdef EMPTY_SPACE_SKIPPING
-      float tExit = emptyBrickExit(p, o, d);
-      if (tExit >= 0.0) {
-        k = max(k + 1, int(ceil(tExit / dt)));
+      ivec3 b = brickOf(p);
+      if (b != brick) {
+        brick = b;
+        occupied = brickOccupied(b);
+      }
+      if (!occupied) {
+        k = max(k + 1, int(ceil(brickExit(b, o, d) / dt)));
         continue;
       }
 #endif
@@ -54,7 +64,11 @@ void main() {
       float value = reconstruct(p);
       if (isnan(value) || isinf(value)) continue;  // kernel touched a NaN/Inf voxel
       vec4 c = classify(value);
+#ifdef OPACITY_PER_SAMPLE
       float a = correctOpacity(c.a, P.march.y);
+#else
+      float a = c.a;  // the table holds opacities already corrected for this step
+#endif
       if (a <= 0.0) continue;
       vec3 rgb = c.rgb;
 #ifdef SHADING

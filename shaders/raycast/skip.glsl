@@ -2,11 +2,14 @@
 // opacity to a value in the brick's min/max range (margin covers the kernel footprint).
 layout(binding = 2) uniform usampler3D occupancyTex;  // R8UI, NEAREST (integer textures must be)
 
-// Returns the ray parameter where the ray leaves the (empty) brick holding p, or -1 if p's
-// brick is occupied.
-float emptyBrickExit(vec3 p, vec3 o, vec3 d) {
-  ivec3 b = clamp(ivec3(floor((p + 0.5) / float(P.dims.w))), ivec3(0), P.skipDims.xyz - 1);
-  if (texelFetch(occupancyTex, b, 0).r != 0u) return -1.0;
+ivec3 brickOf(vec3 p) {
+  return clamp(ivec3(floor((p + 0.5) / float(P.dims.w))), ivec3(0), P.skipDims.xyz - 1);
+}
+
+bool brickOccupied(ivec3 b) { return texelFetch(occupancyTex, b, 0).r != 0u; }
+
+// The ray parameter where the ray o + t d leaves brick b.
+float brickExit(ivec3 b, vec3 o, vec3 d) {
   vec3 lo = vec3(b * P.dims.w) - 0.5;
   vec3 hi = lo + float(P.dims.w);
   vec3 inv = 1.0 / d;

@@ -60,6 +60,13 @@ TEST_F(GpuVsReference, TricubicShaded) {
   expectClose(job, {2e-3, 3e-2, 0.005}, "tricubic-shaded");
 }
 
+TEST_F(GpuVsReference, PerSampleOpacityCorrection) {
+  const Volume v = test::blobVolume();
+  RenderJob job = test::blobJob(v);
+  job.settings.opacityCorrection = OpacityCorrection::PerSample;
+  expectClose(job, {1e-3, 2e-2, 0.002}, "trilinear-per-sample-opacity");
+}
+
 TEST_F(GpuVsReference, TrilinearShadedOrthographic) {
   const Volume v = test::blobVolume();
   RenderJob job = test::blobJob(v);

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "renderer/raycast/probe.h"
-#include "renderer/reference/opacity.h"
+#include "tf/opacity_correction.h"
 #include "renderer/reference/reconstruct.h"
 #include "tests/raycast/gpu_fixture.h"
 

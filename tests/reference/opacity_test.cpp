@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "renderer/reference/opacity.h"
+#include "tf/opacity_correction.h"
 
 namespace easel {
 namespace {

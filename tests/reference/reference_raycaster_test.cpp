@@ -37,6 +37,8 @@ RenderJob slabJob(const Volume& v, double alpha, double step) {
   job.settings.step = step;
   job.settings.earlyTermination = 1.0;
   job.settings.background = {0.0, 0.0, 0.0, 0.0};
+  // Exact double-precision correction; the float table form is tested separately.
+  job.settings.opacityCorrection = OpacityCorrection::PerSample;
   return job;
 }
 
@@ -45,8 +47,14 @@ TEST(ReferenceRaycaster, ConstantExtinctionSlabMatchesBeerLambert) {
   for (double a : {0.001, 0.05, 0.2, 0.6}) {
     const double sigma = -std::log(1.0 - a);  // per mm, unit distance 1 mm
     const double expected = 1.0 - std::exp(-sigma * 16.0);
-    const Image img = renderReference(slabJob(v, a, 0.5), nullptr, 1);
-    for (const auto& px : img.rgba) ASSERT_NEAR(px.a, expected, 1e-6) << "alpha " << a;
+    RenderJob job = slabJob(v, a, 0.5);
+    for (OpacityCorrection mode : {OpacityCorrection::PerSample, OpacityCorrection::Table}) {
+      job.settings.opacityCorrection = mode;
+      const Image img = renderReference(job, nullptr, 1);
+      // Table mode stores corrected opacities as float (as uploaded): 1e-6 still holds.
+      for (const auto& px : img.rgba)
+        ASSERT_NEAR(px.a, expected, 1e-6) << "alpha " << a << " " << opacityCorrectionName(mode);
+    }
   }
 }
 
@@ -127,6 +135,23 @@ TEST(ReferenceRaycaster, HeadlightShadingOfARampFollowsBlinnPhong) {
   EXPECT_NEAR(shaded.rgba.a, a, 1e-12);
   EXPECT_NEAR(shaded.rgba.r, a * (1.0 * (sp.ambient + sp.diffuse) + sp.specular), 1e-9);
   EXPECT_NEAR(shaded.rgba.b, a * (0.25 * (sp.ambient + sp.diffuse) + sp.specular), 1e-9);
+}
+
+TEST(ReferenceRaycaster, TableAndPerSampleOpacityCorrectionAgreeClosely) {
+  // They differ only in whether opacity is corrected before or after the table interpolation.
+  Volume v({16, 16, 16}, VoxelType::F32);
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 16; ++i) v.setStored(i, j, k, 0.1 * i + 0.05 * j);
+  RenderJob job = slabJob(v, 0.0, 0.25);
+  job.lut = TransferFunction({{0.0, {1, 1, 1, 0.0}}, {2.5, {1, 0.5, 0.2, 0.8}}}).bake(64);
+  job.camera.orthographic = false;
+  job.settings.opacityCorrection = OpacityCorrection::Table;
+  RenderJob perSample = job;
+  perSample.settings.opacityCorrection = OpacityCorrection::PerSample;
+  const ImageError e = compareImages(renderReference(job), renderReference(perSample));
+  EXPECT_GT(e.maxError, 0.0);  // the two really are different computations
+  EXPECT_LT(e.maxError, 2e-3);
 }
 
 TEST(ReferenceRaycaster, ResultDoesNotDependOnThreadCount) {

@@ -1,1 +1,26 @@
-# tests/data/io
+# tests/data/io: file readers (volumes, meshes, images) and the golden-image support.
+# Synthetic files are written by the tests themselves (by hand or with VTK writers): label unit.
+# The shared studies are read by a second executable: label data. Building easel_io_tests builds
+# both, so one target covers the area.
+find_package(ZLIB REQUIRED)
+
+easel_add_test(NAME easel_io_tests
+  SOURCES
+    io_test_util.cpp
+    vtk_test_writers.cpp
+    nifti_test.cpp
+    nrrd_test.cpp
+    metaimage_test.cpp
+    vtk_image_test.cpp
+    volume_errors_test.cpp
+    mesh_test.cpp
+    image_file_test.cpp
+    golden_test.cpp
+  LIBS ${VTK_LIBRARIES} ZLIB::ZLIB
+  LABELS unit)
+
+easel_add_test(NAME easel_io_data_tests
+  SOURCES real_data_test.cpp
+  LABELS data)
+
+add_dependencies(easel_io_tests easel_io_data_tests)

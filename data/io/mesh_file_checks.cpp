@@ -1,0 +1,226 @@
+#include "data/io/mesh_file_checks.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "data/error.h"
+
+namespace easel::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot be opened for reading");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+void validateStl(const fs::path& path) {
+  const std::string data = readAll(path);
+  auto fail = [&](const std::string& m) -> void { throw InputError(path.string(), "STL: " + m); };
+  if (data.size() >= 84) {
+    std::uint32_t count = 0;
+    std::memcpy(&count, data.data() + 80, 4);
+    if (84.0 + 50.0 * count == double(data.size())) return;  // a complete binary STL
+  }
+  // ASCII STL: "solid", facets, "endsolid". (Binary files may start with "solid" too, so the
+  // size test above comes first.)
+  const bool text = std::all_of(data.begin(), data.end(), [](unsigned char c) {
+    return c == '\n' || c == '\r' || c == '\t' || (c >= 32 && c < 127);
+  });
+  if (text && data.rfind("solid", 0) == 0) {
+    const std::size_t end = data.rfind("endsolid");
+    if (end == std::string::npos) fail("ASCII file without 'endsolid' (truncated?)");
+    return;
+  }
+  if (data.size() < 84) fail("file of " + std::to_string(data.size()) + " bytes is neither ASCII STL nor a binary STL header (84 bytes)");
+  std::uint32_t count = 0;
+  std::memcpy(&count, data.data() + 80, 4);
+  fail("binary header declares " + std::to_string(count) + " triangles (" + std::to_string(84 + 50.0 * count) +
+       " bytes), the file has " + std::to_string(data.size()) + " bytes (truncated or not STL)");
+}
+
+namespace {
+
+struct PlyProperty {
+  std::string name;
+  int size = 0;       // fixed property, or the list's item size
+  int countSize = 0;  // > 0 for lists
+  bool countSigned = false;
+  bool itemInteger = false;
+  bool itemSigned = false;
+};
+
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> props;
+};
+
+bool plyType(const std::string& t, int& size, bool& isInteger, bool& isSigned) {
+  static const struct { const char* name; int size; bool integer; bool sign; } types[] = {
+      {"char", 1, true, true},    {"int8", 1, true, true},     {"uchar", 1, true, false},
+      {"uint8", 1, true, false},  {"short", 2, true, true},    {"int16", 2, true, true},
+      {"ushort", 2, true, false}, {"uint16", 2, true, false},  {"int", 4, true, true},
+      {"int32", 4, true, true},   {"uint", 4, true, false},    {"uint32", 4, true, false},
+      {"float", 4, false, true},  {"float32", 4, false, true}, {"double", 8, false, true},
+      {"float64", 8, false, true},
+  };
+  for (const auto& x : types)
+    if (t == x.name) {
+      size = x.size;
+      isInteger = x.integer;
+      isSigned = x.sign;
+      return true;
+    }
+  return false;
+}
+
+// Reads an integer of `size` bytes at p in the file's byte order.
+long long readInt(const char* p, int size, bool isSigned, bool bigEndian) {
+  unsigned char b[8] = {};
+  for (int i = 0; i < size; ++i) b[i] = static_cast<unsigned char>(p[bigEndian ? size - 1 - i : i]);
+  std::uint64_t u = 0;
+  for (int i = size - 1; i >= 0; --i) u = (u << 8) | b[i];
+  if (isSigned && size < 8 && (u >> (8 * size - 1)) & 1) u |= ~std::uint64_t(0) << (8 * size);
+  return static_cast<long long>(u);
+}
+
+constexpr long long kMaxPolygonVertices = 1 << 16;
+
+}  // namespace
+
+void validatePly(const fs::path& path) {
+  const std::string data = readAll(path);
+  auto fail = [&](const std::string& m) -> void { throw InputError(path.string(), "PLY: " + m); };
+  const std::size_t headerEnd = data.find("end_header");
+  if (data.rfind("ply", 0) != 0) fail("the file does not start with 'ply'");
+  if (headerEnd == std::string::npos) fail("no 'end_header' line (truncated header?)");
+  std::size_t dataStart = data.find('\n', headerEnd);
+  if (dataStart == std::string::npos) fail("nothing after 'end_header' (truncated?)");
+  ++dataStart;
+
+  std::istringstream header(data.substr(0, headerEnd));
+  std::string line, format;
+  std::vector<PlyElement> elements;
+  std::getline(header, line);  // "ply"
+  while (std::getline(header, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream w(line);
+    std::string key;
+    w >> key;
+    if (key.empty() || key == "comment" || key == "obj_info") continue;
+    if (key == "format") {
+      w >> format;
+    } else if (key == "element") {
+      PlyElement e;
+      long long count = -1;
+      w >> e.name >> count;
+      if (!w || count < 0 || count > (1LL << 32)) fail("bad element line '" + line + "'");
+      e.count = std::uint64_t(count);
+      elements.push_back(e);
+    } else if (key == "property") {
+      if (elements.empty()) fail("property before any element: '" + line + "'");
+      PlyProperty p;
+      std::string type;
+      w >> type;
+      bool integer = false, sign = false;
+      if (type == "list") {
+        std::string countType, itemType;
+        w >> countType >> itemType >> p.name;
+        bool countInteger = false;
+        if (!plyType(countType, p.countSize, countInteger, p.countSigned) || !countInteger ||
+            !plyType(itemType, p.size, p.itemInteger, p.itemSigned) || p.name.empty())
+          fail("bad list property '" + line + "'");
+      } else {
+        w >> p.name;
+        if (!plyType(type, p.size, integer, sign) || p.name.empty()) fail("bad property '" + line + "'");
+      }
+      elements.back().props.push_back(p);
+    } else {
+      fail("unknown header line '" + line.substr(0, 60) + "'");
+    }
+  }
+  const bool ascii = format == "ascii";
+  const bool big = format == "binary_big_endian";
+  if (!ascii && !big && format != "binary_little_endian") fail("unknown format '" + format + "'");
+
+  std::uint64_t vertexCount = 0;
+  bool haveXyz = false;
+  for (const PlyElement& e : elements) {
+    if (e.props.empty()) fail("element '" + e.name + "' has no properties");
+    if (e.name == "vertex") {
+      vertexCount = e.count;
+      int xyz = 0;
+      for (const PlyProperty& p : e.props)
+        if (p.countSize == 0 && (p.name == "x" || p.name == "y" || p.name == "z")) ++xyz;
+      haveXyz = xyz == 3;
+    }
+  }
+  if (!haveXyz) fail("no 'vertex' element with x, y and z properties");
+
+  // Walk the data.
+  std::size_t pos = dataStart;
+  std::istringstream text(ascii ? data.substr(dataStart) : std::string());
+  auto truncated = [&](const PlyElement& e, std::uint64_t record) {
+    fail("data ends inside element '" + e.name + "' record " + std::to_string(record) + " of " +
+         std::to_string(e.count) + " (truncated?)");
+  };
+  for (const PlyElement& e : elements) {
+    const bool isFace = e.name == "face";
+    for (std::uint64_t r = 0; r < e.count; ++r) {
+      for (const PlyProperty& p : e.props) {
+        const bool indices = isFace && (p.name == "vertex_indices" || p.name == "vertex_index");
+        if (ascii) {
+          double v = 0;
+          if (!(text >> v)) truncated(e, r);
+          if (p.countSize == 0) continue;
+          if (v < 0 || v > kMaxPolygonVertices || v != double((long long)v))
+            fail("list length " + std::to_string(v) + " in element '" + e.name + "' is not valid");
+          for (long long k = 0; k < (long long)v; ++k) {
+            double item = 0;
+            if (!(text >> item)) truncated(e, r);
+            if (indices && (item < 0 || item >= double(vertexCount)))
+              fail("face " + std::to_string(r) + " uses vertex " + std::to_string((long long)item) + " of " +
+                   std::to_string(vertexCount));
+          }
+          continue;
+        }
+        if (p.countSize == 0) {
+          if (data.size() - pos < std::size_t(p.size)) truncated(e, r);
+          pos += std::size_t(p.size);
+          continue;
+        }
+        if (data.size() - pos < std::size_t(p.countSize)) truncated(e, r);
+        const long long n = readInt(data.data() + pos, p.countSize, p.countSigned, big);
+        pos += std::size_t(p.countSize);
+        if (n < 0 || n > kMaxPolygonVertices)
+          fail("list length " + std::to_string(n) + " in element '" + e.name + "' is not valid");
+        if (double(data.size() - pos) < double(n) * p.size) truncated(e, r);
+        if (indices && p.itemInteger) {
+          for (long long k = 0; k < n; ++k) {
+            const long long id = readInt(data.data() + pos + std::size_t(k) * p.size, p.size, p.itemSigned, big);
+            if (id < 0 || std::uint64_t(id) >= vertexCount)
+              fail("face " + std::to_string(r) + " uses vertex " + std::to_string(id) + " of " +
+                   std::to_string(vertexCount));
+          }
+        }
+        pos += std::size_t(n) * std::size_t(p.size);
+      }
+    }
+  }
+}
+
+}  // namespace easel::io

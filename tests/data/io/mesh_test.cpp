@@ -1,0 +1,169 @@
+// Meshes written with VTK's writers and read back: same triangles (as position triples, since
+// STL merging renumbers points), normals where the format keeps them, polylines kept.
+#include <algorithm>
+#include <set>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "data/error.h"
+#include "data/io/load_volume.h"
+#include "tests/data/io/io_test_util.h"
+#include "tests/data/io/vtk_test_writers.h"
+
+namespace easel::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Tri = std::array<std::array<float, 3>, 3>;
+
+// Triangles as vertex positions, rotated so the smallest vertex comes first (orientation kept).
+std::multiset<Tri> triangleSet(const Mesh& m) {
+  std::multiset<Tri> out;
+  for (const auto& t : m.triangles) {
+    Tri tri;
+    for (int c = 0; c < 3; ++c) {
+      const glm::vec3& p = m.positions.at(t[c]);
+      tri[c] = {p.x, p.y, p.z};
+    }
+    const auto first = std::min_element(tri.begin(), tri.end()) - tri.begin();
+    std::rotate(tri.begin(), tri.begin() + first, tri.end());
+    out.insert(tri);
+  }
+  return out;
+}
+
+struct MeshCase {
+  const char* file;
+  MeshFormat format;
+  bool normals;
+};
+
+class IoMeshRoundTrip : public ::testing::TestWithParam<MeshCase> {};
+
+TEST_P(IoMeshRoundTrip, TrianglesAndNormalsSurvive) {
+  TempDir dir;
+  const auto path = dir / GetParam().file;
+  writeOctahedron(path, GetParam().format);
+  const Mesh m = loadMesh(path);
+  const Mesh ref = octahedron();
+  EXPECT_EQ(m.source, path.string());
+  EXPECT_EQ(m.triangles.size(), 8u);
+  EXPECT_EQ(triangleSet(m), triangleSet(ref));
+  EXPECT_TRUE(m.polylines.empty());
+  if (GetParam().normals) {
+    ASSERT_EQ(m.normals.size(), m.positions.size());
+    for (std::size_t i = 0; i < m.positions.size(); ++i)
+      EXPECT_LT(glm::length(m.normals[i] - m.positions[i]), 1e-6f) << "normal " << i;  // unit octahedron
+  } else {
+    EXPECT_TRUE(m.normals.empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Io, IoMeshRoundTrip,
+                         ::testing::Values(MeshCase{"a.stl", MeshFormat::StlAscii, false},
+                                           MeshCase{"b.stl", MeshFormat::StlBinary, false},
+                                           MeshCase{"m.obj", MeshFormat::Obj, true},
+                                           MeshCase{"m.ply", MeshFormat::Ply, false},  // VTK's writer drops normals
+                                           MeshCase{"m.vtp", MeshFormat::Vtp, true},
+                                           MeshCase{"m.vtk", MeshFormat::LegacyVtk, true}));
+
+TEST(IoMesh, PlyNormalsAndQuadsWrittenByHand) {
+  TempDir dir;
+  writeBytes(dir / "q.ply",
+             "ply\nformat ascii 1.0\ncomment a unit square as one quad\nelement vertex 4\n"
+             "property float x\nproperty float y\nproperty float z\n"
+             "property float nx\nproperty float ny\nproperty float nz\n"
+             "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+             "0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n4 0 1 2 3\n");
+  const Mesh m = loadMesh(dir / "q.ply");
+  EXPECT_EQ(m.triangles.size(), 2u);  // the quad, triangulated
+  ASSERT_EQ(m.normals.size(), 4u);
+  EXPECT_EQ(m.normals[2], glm::vec3(0, 0, 1));
+  std::set<std::uint32_t> used;
+  for (const auto& t : m.triangles) used.insert(t.begin(), t.end());
+  EXPECT_EQ(used.size(), 4u);
+
+  writeBytes(dir / "bad.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+             "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  try {
+    loadMesh(dir / "bad.ply");
+    FAIL() << "face index 7 of 3 vertices accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("uses vertex 7 of 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(IoMesh, StlVerticesAreMerged) {
+  TempDir dir;
+  writeOctahedron(dir / "o.stl", MeshFormat::StlBinary);
+  EXPECT_EQ(loadMesh(dir / "o.stl").positions.size(), 6u);
+}
+
+TEST(IoMesh, PolylinesAreKept) {
+  TempDir dir;
+  for (bool xml : {false, true}) {
+    const auto path = dir / (xml ? "l.vtp" : "l.vtk");
+    writePolylines(path, xml);
+    const Mesh m = loadMesh(path);
+    EXPECT_TRUE(m.triangles.empty());
+    ASSERT_EQ(m.polylines.size(), 2u) << path;
+    EXPECT_EQ(m.polylines[0], (std::vector<std::uint32_t>{0, 1, 2}));
+    EXPECT_EQ(m.polylines[1], (std::vector<std::uint32_t>{3, 4, 5, 6}));
+    EXPECT_EQ(m.positions[5], glm::vec3(5, 10, -5));
+  }
+}
+
+TEST(IoMesh, Errors) {
+  TempDir dir;
+  auto expectError = [&](const fs::path& path, const std::string& part) {
+    ::testing::internal::CaptureStderr();
+    try {
+      loadMesh(path);
+      ADD_FAILURE() << path << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.path(), path.string());
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << path;
+  };
+  writeBytes(dir / "e.stl", "");
+  expectError(dir / "e.stl", "empty");
+  expectError(dir / "missing.obj", "not found");
+  writeBytes(dir / "m.xyz", "x");
+  expectError(dir / "m.xyz", ".stl .obj .ply .vtp .vtk");
+  writePointCloud(dir / "points.vtp");
+  expectError(dir / "points.vtp", "no polygons or lines");
+  writeBytes(dir / "cut.vtp", "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData>");
+  expectError(dir / "cut.vtp", "truncated");
+  writeBytes(dir / "garbage.vtp", "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><broken </VTKFile>");
+  expectError(dir / "garbage.vtp", "vtkXMLPolyDataReader");
+  writeBytes(dir / "garbage.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 99\nend_header\n");
+  expectError(dir / "garbage.ply", "garbage.ply");
+
+  VtkImageSpec img;
+  img.values = codedVoxels<float>(img.dims);
+  writeLegacyImage(dir / "volume.vtk", img, true);
+  expectError(dir / "volume.vtk", "not a legacy VTK POLYDATA");
+}
+
+TEST(IoMesh, TruncatedFilesAreErrors) {
+  TempDir dir;
+  for (auto [name, format] : {std::pair{"b.stl", MeshFormat::StlBinary}, std::pair{"a.stl", MeshFormat::StlAscii},
+                              std::pair{"m.ply", MeshFormat::Ply}, std::pair{"m.vtp", MeshFormat::Vtp}}) {
+    const auto path = dir / name;
+    writeOctahedron(path, format);
+    const std::string full = readBytes(path);
+    for (std::size_t cut : {std::size_t(3), full.size() / 2, full.size() - 10}) {
+      writeBytes(path, full.substr(0, cut));
+      ::testing::internal::CaptureStderr();
+      EXPECT_THROW(loadMesh(path), InputError) << name << " cut at " << cut << " of " << full.size();
+      EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << name << " cut at " << cut;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace easel::test

@@ -1,0 +1,256 @@
+// Bad input for every volume format: truncated files (cut at several offsets), empty files,
+// wrong kinds of path, unknown extensions, unreadable folders. Each must be an InputError
+// naming the file, never a crash, and VTK must not print anything while it happens.
+#include <unistd.h>
+
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "data/error.h"
+#include "data/io/load_volume.h"
+#include "tests/data/io/io_test_util.h"
+#include "tests/data/io/vtk_test_writers.h"
+
+namespace easel::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::array<int, 3> kDims{12, 10, 8};
+
+// Writes one valid file of a format into `dir` and returns the path loadVolume() is given and
+// the path whose bytes are cut (different for detached headers).
+struct Sample {
+  std::string name;
+  std::function<std::pair<fs::path, fs::path>(const TempDir&)> write;
+};
+
+void PrintTo(const Sample& s, std::ostream* os) { *os << s.name; }
+
+std::string niftiFile() {
+  NiftiSpec s;
+  s.dims = kDims;
+  s.sformCode = 1;
+  s.srow[0][0] = s.srow[1][1] = s.srow[2][2] = 1.0f;
+  s.voxels = asBytes(codedVoxels<float>(kDims));
+  return niftiBytes(s);
+}
+
+std::string nrrdHeader(const std::string& encoding, const std::string& extra = "") {
+  return "NRRD0004\ntype: float\ndimension: 3\nspace: LPS\nsizes: 12 10 8\n"
+         "space directions: (1,0,0) (0,1,0) (0,0,1)\nendian: little\nencoding: " + encoding +
+         "\nspace origin: (0,0,0)\n" + extra + "\n";
+}
+
+std::string mhaHeader(bool compressed, const std::string& dataFile = "LOCAL") {
+  return std::string("ObjectType = Image\nNDims = 3\nBinaryData = True\nCompressedData = ") +
+         (compressed ? "True" : "False") + "\nDimSize = 12 10 8\nElementType = MET_FLOAT\nElementDataFile = " +
+         dataFile + "\n";
+}
+
+VtkImageSpec vtkSpec() {
+  VtkImageSpec s;
+  s.dims = kDims;
+  s.values = codedVoxels<float>(kDims);
+  return s;
+}
+
+std::vector<Sample> samples() {
+  const std::string floats = asBytes(codedVoxels<float>(kDims));
+  auto same = [](const fs::path& p) { return std::make_pair(p, p); };
+  return {
+      {"nii", [=](const TempDir& d) { writeBytes(d / "v.nii", niftiFile()); return same(d / "v.nii"); }},
+      {"nii.gz", [=](const TempDir& d) { writeBytes(d / "v.nii.gz", gzipBytes(niftiFile())); return same(d / "v.nii.gz"); }},
+      {"nrrd raw", [=](const TempDir& d) { writeBytes(d / "v.nrrd", nrrdHeader("raw") + floats); return same(d / "v.nrrd"); }},
+      {"nrrd gzip", [=](const TempDir& d) { writeBytes(d / "v.nrrd", nrrdHeader("gzip") + gzipBytes(floats)); return same(d / "v.nrrd"); }},
+      {"nhdr raw", [=](const TempDir& d) {
+         writeBytes(d / "v.raw", floats);
+         writeBytes(d / "v.nhdr", nrrdHeader("raw", "data file: v.raw\n"));
+         return std::make_pair(d / "v.nhdr", d / "v.raw");
+       }},
+      {"nhdr gzip", [=](const TempDir& d) {
+         writeBytes(d / "v.raw.gz", gzipBytes(floats));
+         writeBytes(d / "v.nhdr", nrrdHeader("gzip", "data file: v.raw.gz\n"));
+         return std::make_pair(d / "v.nhdr", d / "v.raw.gz");
+       }},
+      {"mha raw", [=](const TempDir& d) { writeBytes(d / "v.mha", mhaHeader(false) + floats); return same(d / "v.mha"); }},
+      {"mha zlib", [=](const TempDir& d) { writeBytes(d / "v.mha", mhaHeader(true) + zlibBytes(floats)); return same(d / "v.mha"); }},
+      {"mhd raw", [=](const TempDir& d) {
+         writeBytes(d / "v.raw", floats);
+         writeBytes(d / "v.mhd", mhaHeader(false, "v.raw"));
+         return std::make_pair(d / "v.mhd", d / "v.raw");
+       }},
+      {"vti ascii", [=](const TempDir& d) { writeVti(d / "v.vti", vtkSpec(), XmlMode::Ascii); return same(d / "v.vti"); }},
+      {"vti appended", [=](const TempDir& d) { writeVti(d / "v.vti", vtkSpec(), XmlMode::Appended); return same(d / "v.vti"); }},
+      {"vti zlib", [=](const TempDir& d) { writeVti(d / "v.vti", vtkSpec(), XmlMode::Compressed); return same(d / "v.vti"); }},
+      {"vtk binary", [=](const TempDir& d) { writeLegacyImage(d / "v.vtk", vtkSpec(), true); return same(d / "v.vtk"); }},
+      {"vtk ascii", [=](const TempDir& d) { writeLegacyImage(d / "v.vtk", vtkSpec(), false); return same(d / "v.vtk"); }},
+  };
+}
+
+class IoTruncated : public ::testing::TestWithParam<Sample> {};
+
+TEST_P(IoTruncated, EveryCutIsAnInputErrorNamingTheFile) {
+  TempDir dir;
+  const auto [loadPath, cutPath] = GetParam().write(dir);
+  ASSERT_NO_THROW(loadVolume(loadPath)) << "the untruncated sample must load";
+  const std::string full = readBytes(cutPath);
+  // Cuts inside the header, at its end, and inside the data (for compressed data: inside the
+  // compressed stream, before its last 64 bytes, so that voxels are really missing).
+  std::vector<std::size_t> cuts = {1, 7, 40, full.size() / 4, full.size() / 2, full.size() - 70};
+  if (cutPath == loadPath && full.size() > 400) cuts.push_back(300);
+  for (std::size_t cut : cuts) {
+    if (cut == 0 || cut >= full.size()) continue;
+    writeBytes(cutPath, full.substr(0, cut));
+    ::testing::internal::CaptureStderr();
+    bool threw = false;
+    try {
+      loadVolume(loadPath);
+    } catch (const InputError& e) {
+      threw = true;
+      EXPECT_EQ(e.path(), loadPath.string()) << e.what();
+      EXPECT_NE(std::string(e.what()).find(loadPath.filename().string()), std::string::npos) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "cut at " << cut << ": not an InputError: " << e.what();
+      threw = true;
+    }
+    const std::string printed = ::testing::internal::GetCapturedStderr();
+    EXPECT_TRUE(threw) << GetParam().name << " cut at " << cut << " of " << full.size() << " bytes loaded";
+    EXPECT_EQ(printed, "") << GetParam().name << " cut at " << cut << ": VTK printed instead of reporting";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Io, IoTruncated, ::testing::ValuesIn(samples()),
+                         [](const ::testing::TestParamInfo<Sample>& p) {
+                           std::string n = p.param.name;
+                           for (char& c : n)
+                             if (!std::isalnum((unsigned char)c)) c = '_';
+                           return n;
+                         });
+
+TEST(IoVolumeErrors, ZeroByteFiles) {
+  TempDir dir;
+  for (const char* name : {"e.nii", "e.nii.gz", "e.nrrd", "e.nhdr", "e.mha", "e.mhd", "e.vti", "e.vtk"}) {
+    writeBytes(dir / name, "");
+    try {
+      loadVolume(dir / name);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.path(), (dir / name).string());
+      EXPECT_NE(std::string(e.what()).find("empty"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(IoVolumeErrors, UnknownExtensionListsSupportedOnes) {
+  TempDir dir;
+  writeBytes(dir / "v.xyz", "data");
+  try {
+    loadVolume(dir / "v.xyz");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    for (const char* ext : {".vti", ".vtk", ".mha", ".mhd", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".dcm"})
+      EXPECT_NE(m.find(ext), std::string::npos) << ext << " missing from: " << m;
+    EXPECT_NE(m.find("'.xyz'"), std::string::npos) << m;
+  }
+}
+
+TEST(IoVolumeErrors, MissingFileAndDirectoryInsteadOfFile) {
+  TempDir dir;
+  EXPECT_THROW(loadVolume(dir / "absent.nii"), InputError);
+  fs::create_directories(dir / "folder.nii");
+  try {
+    loadVolume(dir / "folder.nii");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+}
+
+TEST(IoVolumeErrors, WrongContentForTheExtension) {
+  TempDir dir;
+  writeBytes(dir / "text.nii", std::string(400, 'x'));
+  writeBytes(dir / "text.vti", "<?xml version=\"1.0\"?>\n<NotVTK/>\n");
+  writeBytes(dir / "text.vtk", "hello\n");
+  for (const char* name : {"text.nii", "text.vti", "text.vtk"}) {
+    ::testing::internal::CaptureStderr();
+    EXPECT_THROW(loadVolume(dir / name), InputError) << name;
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << name;
+  }
+}
+
+TEST(IoVolumeErrors, AbsurdNiftiDimensions) {
+  TempDir dir;
+  NiftiSpec s;
+  s.dims = {30000, 30000, 30000};
+  s.sformCode = 1;
+  s.srow[0][0] = s.srow[1][1] = s.srow[2][2] = 1.0f;
+  s.voxels = std::string(64, '\0');
+  writeBytes(dir / "huge.nii", niftiBytes(s));
+  writeBytes(dir / "huge.nii.gz", gzipBytes(niftiBytes(s)));
+  for (const char* name : {"huge.nii", "huge.nii.gz"}) {
+    try {
+      loadVolume(dir / name);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("16 GiB"), std::string::npos) << e.what();
+    }
+  }
+  s.dims = {4, -3, 2};
+  writeBytes(dir / "negative.nii", niftiBytes(s));
+  EXPECT_THROW(loadVolume(dir / "negative.nii"), InputError);
+}
+
+TEST(IoVolumeErrors, AbsurdLegacyDimensions) {
+  TempDir dir;
+  writeBytes(dir / "huge.vtk",
+             "# vtk DataFile Version 3.0\nhuge\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 100000 100000 100000\n"
+             "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 1000000000000000\nSCALARS s float 1\nLOOKUP_TABLE default\n");
+  ::testing::internal::CaptureStderr();
+  EXPECT_THROW(loadVolume(dir / "huge.vtk"), InputError);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
+TEST(IoVolumeErrors, UnreadableDirectory) {
+  TempDir dir;
+  const fs::path locked = dir / "locked";
+  fs::create_directories(locked);
+  writeBytes(locked / "a.dcm", "x");
+  fs::permissions(locked, fs::perms::none);
+  std::error_code ec;
+  fs::directory_iterator probe(locked, ec);
+  if (!ec) {
+    fs::permissions(locked, fs::perms::owner_all);
+    GTEST_SKIP() << "this process (uid " << ::getuid() << ") can list a mode-000 directory; "
+                 << "the permission check cannot be exercised here";
+  }
+  try {
+    loadVolume(locked);
+    ADD_FAILURE() << "unreadable directory accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), locked.string());
+    EXPECT_NE(std::string(e.what()).find("cannot list"), std::string::npos) << e.what();
+  }
+  fs::permissions(locked, fs::perms::owner_all);
+}
+
+TEST(IoVolumeErrors, UnreadableFile) {
+  TempDir dir;
+  writeBytes(dir / "v.nii", niftiFile());
+  fs::permissions(dir / "v.nii", fs::perms::none);
+  if (::access((dir / "v.nii").c_str(), R_OK) == 0) {
+    fs::permissions(dir / "v.nii", fs::perms::owner_all);
+    GTEST_SKIP() << "this process (uid " << ::getuid() << ") can read a mode-000 file";
+  }
+  try {
+    loadVolume(dir / "v.nii");
+    ADD_FAILURE() << "unreadable file accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be opened"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace easel::test
