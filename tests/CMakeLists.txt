@@ -1,5 +1,6 @@
 # Tests: GoogleTest under CTest. Labels: unit (no GL, no data), gpu (needs a GL 4.5 context,
-# llvmpipe is enough), data (needs the studies under EASEL_DATA_DIR), bench-smoke.
+# llvmpipe is enough), data (needs the studies under EASEL_DATA_DIR; may use GL too),
+# bench-smoke.
 include(GoogleTest)
 
 set(EASEL_DATA_DIR_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
@@ -9,7 +10,8 @@ add_library(easel_test_support STATIC support/data_root.cpp support/golden.cpp)
 target_include_directories(easel_test_support PUBLIC ${EASEL_ROOT})
 target_compile_definitions(easel_test_support PRIVATE
   EASEL_DATA_DIR_DEFAULT="${EASEL_DATA_DIR_DEFAULT}"
-  EASEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  EASEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  EASEL_TEST_OUTPUT_DEFAULT="${CMAKE_BINARY_DIR}/test-output")
 target_link_libraries(easel_test_support PUBLIC easel_data GTest::gtest PRIVATE PkgConfig::OIIO)
 easel_warnings(easel_test_support)
 
@@ -21,10 +23,15 @@ function(easel_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE easel_test_support GTest::gtest_main ${T_LIBS})
   easel_warnings(${T_NAME})
+  # gtest_discover_tests flattens PROPERTIES into one list, so each property gets exactly one
+  # value here: one label per executable, one environment variable.
+  list(LENGTH T_LABELS n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "easel_add_test(${T_NAME}): give exactly one label, got '${T_LABELS}'")
+  endif()
   gtest_discover_tests(${T_NAME}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "${T_LABELS}"
-               ENVIRONMENT "LP_NUM_THREADS=2;EASEL_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output"
+    PROPERTIES LABELS ${T_LABELS} ENVIRONMENT LP_NUM_THREADS=2
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -38,3 +45,9 @@ add_subdirectory(app)
 if(EASEL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The VTK peer's own tests (spec validation and the VTK behaviours the benchmark relies on).
+add_test(NAME vtk_peer_tests
+  COMMAND xvfb-run -a ${EASEL_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/peers/test_vtk_raycast.py)
+set_tests_properties(vtk_peer_tests PROPERTIES LABELS "gpu" TIMEOUT 300
+  ENVIRONMENT "LP_NUM_THREADS=2")

@@ -14,12 +14,12 @@
 namespace easel {
 namespace {
 
-struct Run {
+struct CliRun {
   int exitCode;
   std::string output;  // stdout and stderr
 };
 
-Run easel(const std::string& args) {
+CliRun easel(const std::string& args) {
   const std::string cmd = std::string(EASEL_EXE) + " " + args + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::string out;
@@ -37,7 +37,7 @@ std::filesystem::path scratch(const std::string& name) {
 TEST(Cli, RendersAPhantomToPng) {
   const auto out = scratch("torso.png");
   std::filesystem::remove(out);
-  const Run r = easel("render phantom:torso -o " + out.string() + " --size 64x48 --step 1");
+  const CliRun r = easel("render phantom:torso -o " + out.string() + " --size 64x48 --step 1");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const Image img = readImage(out);
   EXPECT_EQ(img.width, 64);
@@ -45,7 +45,7 @@ TEST(Cli, RendersAPhantomToPng) {
 }
 
 TEST(Cli, ExplainListsKeyVariantsAndAllocations) {
-  const Run r = easel("render phantom:vessels -o " + scratch("explain.png").string() +
+  const CliRun r = easel("render phantom:vessels -o " + scratch("explain.png").string() +
                       " --size 32x32 --explain --kernel tricubic --shading");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("raycast-tricubic-shaded-skip"), std::string::npos) << r.output;
@@ -55,7 +55,7 @@ TEST(Cli, ExplainListsKeyVariantsAndAllocations) {
 }
 
 TEST(Cli, ASingleVolumeWithoutSkippingAllocatesNoOccupancyGrid) {
-  const Run r = easel("render phantom:vessels -o " + scratch("noskip.png").string() +
+  const CliRun r = easel("render phantom:vessels -o " + scratch("noskip.png").string() +
                       " --size 32x32 --explain --no-skip");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.find("occupancy"), std::string::npos) << r.output;
@@ -65,7 +65,7 @@ TEST(Cli, ASingleVolumeWithoutSkippingAllocatesNoOccupancyGrid) {
 TEST(Cli, DumpShadersWritesTheAssembledVariant) {
   const auto dir = scratch("shaders");
   std::filesystem::remove_all(dir);
-  const Run r = easel("render phantom:torso -o " + scratch("dump.png").string() +
+  const CliRun r = easel("render phantom:torso -o " + scratch("dump.png").string() +
                       " --size 16x16 --dump-shaders " + dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream f(dir / "raycast-trilinear-skip.comp");
@@ -76,14 +76,14 @@ TEST(Cli, DumpShadersWritesTheAssembledVariant) {
 }
 
 TEST(Cli, ReferenceRendererIsSelectable) {
-  const Run r = easel("render phantom:partial-volume -o " + scratch("ref.png").string() +
+  const CliRun r = easel("render phantom:partial-volume -o " + scratch("ref.png").string() +
                       " --size 24x24 --reference");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("CPU reference"), std::string::npos);
 }
 
 TEST(Cli, InfoOfAPhantomPrintsGeometryValuesAndHistogram) {
-  const Run r = easel("info phantom:torso");
+  const CliRun r = easel("info phantom:torso");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* s : {"dimensions:", "voxel type:", "spacing:", "world bounds:", "orientation:",
                         "value range:", "rescale:", "histogram"})
@@ -98,7 +98,7 @@ TEST(Cli, ViewerWindowShowsWhatTheHeadlessRendererDraws) {
                           " view phantom:torso --size 64x64 --screenshot " + shot.string() +
                           " --exit > " + scratch("view.log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << scratch("view.log");
-  const Run h = easel("render phantom:torso --size 64x64 -o " + headless.string());
+  const CliRun h = easel("render phantom:torso --size 64x64 -o " + headless.string());
   ASSERT_EQ(h.exitCode, 0) << h.output;
   const ImageError e = compareImages(readImage(shot), readImage(headless));
   EXPECT_LE(e.maxError, 1.0 / 255.0);
@@ -110,10 +110,13 @@ struct BadInput {
   std::string mustMention;
 };
 
+// Names the case in test listings instead of dumping the struct's bytes.
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.what; }
+
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliBadInput, FailsWithAClearMessage) {
-  const Run r = easel(GetParam().args);
+  const CliRun r = easel(GetParam().args);
   EXPECT_NE(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find(GetParam().mustMention), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
@@ -151,8 +154,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "single-volume"},
         BadInput{"bad backend", "render phantom:torso --backend vulkan -o /tmp/x.png",
                  "vulkan"}),
-    [](const auto& info) {
-      std::string n = info.param.what;
+    [](const auto& p) {
+      std::string n = p.param.what;
       for (char& ch : n)
         if (ch == ' ') ch = '_';
       return n;

@@ -5,4 +5,4 @@ easel_add_test(NAME easel_golden_tests
 easel_add_test(NAME easel_real_data_render_tests
   SOURCES ../raycast/gpu_fixture.cpp real_data_render_test.cpp
   LIBS easel_renderer
-  LABELS "gpu;data")
+  LABELS data)

@@ -20,6 +20,8 @@ struct GoldenCase {
   bool shading;
 };
 
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
+
 class PhantomGolden : public test::GpuTest, public ::testing::WithParamInterface<GoldenCase> {};
 
 TEST_P(PhantomGolden, MatchesGoldenAndReference) {
@@ -55,8 +57,8 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"vessels-tricubic", "vessels", "ct-vessels", Kernel::TricubicBSpline, false},
         GoldenCase{"partial-volume-nearest", "partial-volume", "ct-bone", Kernel::Nearest,
                    false}),
-    [](const auto& info) {
-      std::string n = info.param.name;
+    [](const auto& p) {
+      std::string n = p.param.name;
       for (char& ch : n)
         if (ch == '-') ch = '_';
       return n;

@@ -17,7 +17,7 @@ std::filesystem::path outputDir() {
   if (const char* env = std::getenv("EASEL_TEST_OUTPUT"); env && *env)
     dir = env;
   else
-    dir = std::filesystem::temp_directory_path() / "easel-test-output";
+    dir = EASEL_TEST_OUTPUT_DEFAULT;
   std::filesystem::create_directories(dir);
   return dir;
 }

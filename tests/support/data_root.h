@@ -12,7 +12,7 @@ namespace easel::test {
 std::filesystem::path dataRoot();
 // The repository root (for tests/golden and shaders).
 std::filesystem::path sourceRoot();
-// Directory for test artefacts (actual/diff images): EASEL_TEST_OUTPUT or the temp dir.
+// Directory for test artefacts (actual/diff images): EASEL_TEST_OUTPUT or <build>/test-output.
 std::filesystem::path outputDir();
 bool runningInCi();
 
