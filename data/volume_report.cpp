@@ -74,9 +74,8 @@ std::string describeVolume(const Volume& v) {
                 o.x, o.y, o.z);
   out << buf;
   out << "orientation:  " << orientationCode(v) << " (voxel axes i, j, k point to these patient "
-      << "directions; world frame LPS";
-  if (v.frameNote != "LPS") out << ", converted from " << v.frameNote;
-  out << ")\n";
+      << "directions; world frame LPS)\n";
+  if (v.frameNote != "LPS") out << "file frame:   " << v.frameNote << "\n";
   for (int a = 0; a < 3; ++a) {
     const glm::dvec3 c = glm::dvec3(v.voxelToWorld[a]) / s[a];
     std::snprintf(buf, sizeof buf, "  axis %c:     (%+.6f, %+.6f, %+.6f)\n", "ijk"[a], c.x, c.y,
@@ -91,7 +90,7 @@ std::string describeVolume(const Volume& v) {
   const ValueRange sr = v.storedRange(), pr = v.valueRange();
   std::snprintf(buf, sizeof buf, "stored range: [%.6g, %.6g]\n", sr.min, sr.max);
   out << buf;
-  std::snprintf(buf, sizeof buf, "rescale:      value = stored * %.6g + %.6g\n", v.rescaleSlope,
+  std::snprintf(buf, sizeof buf, "rescale:      value = stored * %.6g %+.6g\n", v.rescaleSlope,
                 v.rescaleIntercept);
   out << buf;
   std::snprintf(buf, sizeof buf, "value range:  [%.6g, %.6g]%s\n", pr.min, pr.max,

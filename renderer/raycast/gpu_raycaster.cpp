@@ -77,8 +77,9 @@ void GpuRaycaster::uploadTf(const TfLut& lut) {
     tf_ = gl::Texture::create1D(GL_RGBA32F, n, std::size_t(n) * 16,
                                 "transfer-function table (" + std::to_string(n) + " entries)");
   glTextureSubImage1D(tf_.id(), 0, 0, n, GL_RGBA, GL_FLOAT, lut.rgba.data());
-  glTextureParameteri(tf_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTextureParameteri(tf_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureParameteri(tf_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(tf_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(tf_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl::checkError("uploading the transfer-function table");
   tfContents_ = lut.rgba;
 }
