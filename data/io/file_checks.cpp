@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "data/error.h"
+#include "data/io/header_text.h"
 
 namespace easel::io {
 
@@ -32,11 +33,6 @@ std::uintmax_t requireReadableFile(const fs::path& path, const std::string& what
 }
 
 std::string lowerExtension(const fs::path& path) {
-  auto lower = [](std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return s;
-  };
   std::string ext = lower(path.extension().string());
   if (ext == ".gz") ext = lower(path.stem().extension().string()) + ext;
   return ext;

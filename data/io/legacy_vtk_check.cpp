@@ -10,6 +10,7 @@
 #include <string>
 
 #include "data/error.h"
+#include "data/io/header_text.h"
 #include "data/io/vtk_image_convert.h"
 
 namespace easel::io {
@@ -17,11 +18,6 @@ namespace easel::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
 
 int legacyTypeSize(const std::string& t) {
   static const std::map<std::string, int> sizes = {

@@ -10,36 +10,13 @@
 #include <glm/geometric.hpp>
 
 #include "data/error.h"
+#include "data/io/header_text.h"
 
 namespace easel::io {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace((unsigned char)s[b])) ++b;
-  while (e > b && std::isspace((unsigned char)s[e - 1])) --e;
-  return s.substr(b, e - b);
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
-
-bool numbers(const std::string& s, std::vector<double>& out) {
-  std::istringstream in(s);
-  out.clear();
-  for (std::string w; in >> w;) {
-    char* end = nullptr;
-    const double v = std::strtod(w.c_str(), &end);
-    if (end != w.c_str() + w.size()) return false;
-    out.push_back(v);
-  }
-  return true;
-}
 
 int elementBytes(const std::string& t) {
   static const std::map<std::string, int> sizes = {
@@ -99,12 +76,12 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
     fail("ObjectType is '" + *o + "', not Image");
   std::vector<double> nums;
   const std::string& nd = require("ndims", "NDims");
-  if (!numbers(nd, nums) || nums.size() != 1 || (nums[0] != 2 && nums[0] != 3))
+  if (!parseNumbers(nd, nums) || nums.size() != 1 || (nums[0] != 2 && nums[0] != 3))
     fail("NDims = " + nd + " is not supported (2 or 3)");
   const int ndims = int(nums[0]);
 
   const std::string& ds = require("dimsize", "DimSize");
-  if (!numbers(ds, nums) || int(nums.size()) != ndims) fail("DimSize = " + ds + " does not have NDims integers");
+  if (!parseNumbers(ds, nums) || int(nums.size()) != ndims) fail("DimSize = " + ds + " does not have NDims integers");
   for (int a = 0; a < ndims; ++a) {
     if (nums[a] != std::floor(nums[a]) || nums[a] <= 0) fail("DimSize entry " + std::to_string(nums[a]) + " must be a positive integer");
     if (nums[a] > 1e12) fail("DimSize = " + ds + " is absurd (corrupt header?)");
@@ -115,7 +92,7 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
   h.bytesPerValue = elementBytes(h.elementType);
   if (h.bytesPerValue == 0) fail("ElementType '" + h.elementType + "' is not supported");
   if (const std::string* ch = get("elementnumberofchannels")) {
-    if (!numbers(*ch, nums) || nums.size() != 1 || nums[0] < 1 || nums[0] != std::floor(nums[0]))
+    if (!parseNumbers(*ch, nums) || nums.size() != 1 || nums[0] < 1 || nums[0] != std::floor(nums[0]))
       fail("ElementNumberOfChannels = " + *ch + " is not a positive integer");
     if (nums[0] > 4) fail("ElementNumberOfChannels = " + *ch + "; Easel supports 1 to 4");
     h.components = int(nums[0]);
@@ -124,7 +101,7 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
   for (const char* key : {"binarydatabyteordermsb", "elementbyteordermsb"})
     if (const std::string* b = get(key)) h.bigEndian = lower(*b) == "true";
   if (const std::string* cs = get("compresseddatasize")) {
-    if (numbers(*cs, nums) && nums.size() == 1) h.compressedSize = (long long)nums[0];
+    if (parseNumbers(*cs, nums) && nums.size() == 1) h.compressedSize = (long long)nums[0];
   }
   if (const std::string* b = get("binarydata"); b && lower(*b) != "true")
     fail("ASCII MetaImage data (BinaryData = False) is not supported");
@@ -133,7 +110,7 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
   const std::string* sp = get("elementspacing");
   if (!sp) sp = get("elementsize");
   if (sp) {
-    if (!numbers(*sp, nums) || int(nums.size()) != ndims) fail("ElementSpacing = " + *sp + " does not have NDims numbers");
+    if (!parseNumbers(*sp, nums) || int(nums.size()) != ndims) fail("ElementSpacing = " + *sp + " does not have NDims numbers");
     for (int a = 0; a < ndims; ++a) {
       if (!std::isfinite(nums[a]) || !(nums[a] > 0.0))
         fail("ElementSpacing = " + *sp + ": voxel spacing must be positive");
@@ -145,7 +122,7 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
   if (!off) off = get("position");
   if (!off) off = get("origin");
   if (off) {
-    if (!numbers(*off, nums) || int(nums.size()) != ndims) fail("Offset = " + *off + " does not have NDims numbers");
+    if (!parseNumbers(*off, nums) || int(nums.size()) != ndims) fail("Offset = " + *off + " does not have NDims numbers");
     for (int a = 0; a < ndims; ++a) {
       if (!std::isfinite(nums[a])) fail("Offset = " + *off + " is not finite");
       origin[a] = nums[a];
@@ -156,7 +133,7 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
   if (!tm) tm = get("rotation");
   if (!tm) tm = get("orientation");
   if (tm) {
-    if (!numbers(*tm, nums) || int(nums.size()) != ndims * ndims)
+    if (!parseNumbers(*tm, nums) || int(nums.size()) != ndims * ndims)
       fail("TransformMatrix = " + *tm + " does not have NDims^2 numbers");
     // Stored axis by axis: entries [a*n, a*n+n) are the direction of voxel axis a.
     for (int a = 0; a < ndims; ++a)
@@ -185,7 +162,7 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
     fs::path p(first);
     h.dataFile = p.is_absolute() ? p : file.parent_path() / p;
     if (const std::string* hs = get("headersize")) {
-      if (!numbers(*hs, nums) || nums.size() != 1) fail("HeaderSize = " + *hs + " is not a number");
+      if (!parseNumbers(*hs, nums) || nums.size() != 1) fail("HeaderSize = " + *hs + " is not a number");
       h.headerSize = (long long)nums[0];
     }
   }

@@ -11,34 +11,13 @@
 #include <glm/mat3x3.hpp>
 
 #include "data/error.h"
+#include "data/io/header_text.h"
 
 namespace easel::io {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace((unsigned char)s[b])) ++b;
-  while (e > b && std::isspace((unsigned char)s[e - 1])) --e;
-  return s.substr(b, e - b);
-}
-
-std::vector<std::string> words(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-bool parseDouble(const std::string& s, double& out) {
-  const std::string t = trim(s);
-  if (t.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(t.c_str(), &end);
-  return end == t.c_str() + t.size();
-}
 
 struct TypeInfo {
   const char* canonical;
@@ -150,9 +129,7 @@ NrrdHeader parseNrrdHeader(const std::string& text, const fs::path& file) {
       if (lastLine) break;  // a cut-off last line; reported below if it mattered
       fail("line " + std::to_string(lineNo) + " is not 'field: value': '" + line.substr(0, 60) + "'");
     }
-    std::string field = line.substr(0, colon);
-    std::transform(field.begin(), field.end(), field.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
+    std::string field = lower(line.substr(0, colon));
     if (field == "datafile") field = "data file";
     if (field == "lineskip") field = "line skip";
     if (field == "byteskip") field = "byte skip";
@@ -270,9 +247,7 @@ NrrdHeader parseNrrdHeader(const std::string& text, const fs::path& file) {
   if (spaceText || get("space dimension")) {
     glm::dvec3 flips(1.0);
     std::string note = "LPS";
-    std::string space = spaceText ? *spaceText : "";
-    std::transform(space.begin(), space.end(), space.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string space = lower(spaceText ? *spaceText : "");
     if (space.find("time") != std::string::npos) fail("space '" + *spaceText + "' with time is not supported");
     if (!spaceText) {
       note = "unnamed 3-D space, taken as LPS";

@@ -5,6 +5,7 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(easel_data PRIVATE ZLIB::ZLIB)
 target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/file_checks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/header_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtk_messages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtk_image_convert.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_volume.cpp

@@ -1,0 +1,16 @@
+#pragma once
+// Small text helpers shared by the hand-written header parsers (NRRD, MetaImage, legacy VTK).
+#include <string>
+#include <vector>
+
+namespace easel::io {
+
+std::string trim(const std::string& s);
+std::string lower(std::string s);
+std::vector<std::string> words(const std::string& s);
+// The whole (trimmed) string as one number; false for empty or trailing garbage.
+bool parseDouble(const std::string& s, double& out);
+// Whitespace-separated numbers; false if any word is not entirely a number.
+bool parseNumbers(const std::string& s, std::vector<double>& out);
+
+}  // namespace easel::io
