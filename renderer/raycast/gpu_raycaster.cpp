@@ -155,12 +155,18 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   const std::uint32_t zero = 0;
   glNamedBufferSubData(counter_.id(), 0, sizeof(zero), &zero);
 
-  gl::Texture colour = gl::Texture::create2D(GL_RGBA32F, s.width, s.height,
-                                             std::size_t(s.width) * s.height * 16,
-                                             "raycast colour image (RGBA32F)");
-  gl::Texture depth = gl::Texture::create2D(GL_R32F, s.width, s.height,
-                                            std::size_t(s.width) * s.height * 4,
-                                            "raycast depth image (R32F)");
+  // Output images are kept between frames of the same size.
+  if (!colour_ || outputSize_ != glm::ivec2(s.width, s.height)) {
+    colour_ = gl::Texture();
+    depth_ = gl::Texture();
+    colour_ = gl::Texture::create2D(GL_RGBA32F, s.width, s.height,
+                                    std::size_t(s.width) * s.height * 16,
+                                    "raycast colour image (RGBA32F)");
+    depth_ = gl::Texture::create2D(GL_R32F, s.width, s.height,
+                                   std::size_t(s.width) * s.height * 4,
+                                   "raycast depth image (R32F)");
+    outputSize_ = {s.width, s.height};
+  }
 
   glUseProgram(prog.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
@@ -168,8 +174,8 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   glBindTextureUnit(0, vu.gpu.texture.id());
   glBindTextureUnit(1, tf_.id());
   if (key.emptySpaceSkipping) glBindTextureUnit(2, vu.occupancy.id());
-  glBindImageTexture(0, colour.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glBindImageTexture(1, depth.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(0, colour_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
 
   GLuint query = 0;
   glCreateQueries(GL_TIME_ELAPSED, 1, &query);
@@ -180,9 +186,9 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
 
   Image img(s.width, s.height);
   img.depth.resize(std::size_t(s.width) * s.height);
-  glGetTextureImage(colour.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(img.rgba.size() * 16),
+  glGetTextureImage(colour_.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(img.rgba.size() * 16),
                     img.rgba.data());
-  glGetTextureImage(depth.id(), 0, GL_RED, GL_FLOAT, GLsizei(img.depth.size() * 4),
+  glGetTextureImage(depth_.id(), 0, GL_RED, GL_FLOAT, GLsizei(img.depth.size() * 4),
                     img.depth.data());
   std::uint32_t samples = 0;
   glGetNamedBufferSubData(counter_.id(), 0, sizeof(samples), &samples);

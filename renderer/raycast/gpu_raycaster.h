@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "data/image.h"
 #include "renderer/gl/objects.h"
 #include "renderer/raycast/shader_key.h"
@@ -48,6 +50,8 @@ class GpuRaycaster {
   std::unique_ptr<VolumeUpload> volume_;
   gl::Texture tf_;
   std::vector<glm::vec4> tfContents_;
+  gl::Texture colour_, depth_;
+  glm::ivec2 outputSize_{0, 0};
   gl::Buffer params_;
   gl::Buffer counter_;
   std::string dumpDir_;

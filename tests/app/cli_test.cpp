@@ -52,6 +52,7 @@ TEST(Cli, ExplainListsKeyVariantsAndAllocations) {
   EXPECT_NE(r.output.find("#define KERNEL_TRICUBIC"), std::string::npos);
   EXPECT_NE(r.output.find("volume voxels"), std::string::npos);
   EXPECT_NE(r.output.find("occupancy"), std::string::npos);
+  EXPECT_NE(r.output.find("raycast colour image"), std::string::npos);
 }
 
 TEST(Cli, ASingleVolumeWithoutSkippingAllocatesNoOccupancyGrid) {

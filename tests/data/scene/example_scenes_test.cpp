@@ -31,7 +31,10 @@ TEST(ExampleScenes, TorsoDemoLooksFromTheFront) {
   const Scene s = loadScene(scenes() / "phantom-torso.json", presetNames());
   ASSERT_EQ(s.volumes.size(), 1u);
   EXPECT_EQ(s.volumes[0].phantom, "torso");
-  EXPECT_EQ(s.volumes[0].transferFunction, "ct-bone");
+  // Its own chest TF: lungs, soft tissue, contrast blood and bone, each separated by gaps.
+  EXPECT_EQ(s.volumes[0].transferFunction, "chest");
+  ASSERT_TRUE(s.transferFunctions.count("chest"));
+  EXPECT_GE(s.transferFunctions.at("chest").points.size(), 8u);
   ASSERT_TRUE(s.camera.has_value());
   // Anterior is -y in LPS: the eye sits in front of the patient, head up.
   EXPECT_LT(s.camera->eye.y, s.camera->target.y);
