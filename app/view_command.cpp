@@ -115,7 +115,7 @@ void run(const ViewOptions& o) {
       glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, shown.id(), 0);
       char title[256];
       std::snprintf(title, sizeof title, "Easel - %s - %.0f ms", o.input.c_str(),
-                    stats.gpuMilliseconds);
+                    stats.dispatchMilliseconds);
       glfwSetWindowTitle(win, title);
       ui.dirty = false;
     }

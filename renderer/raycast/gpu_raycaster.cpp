@@ -1,5 +1,6 @@
 #include "renderer/raycast/gpu_raycaster.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -177,12 +178,14 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   glBindImageTexture(0, colour_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
 
-  GLuint query = 0;
-  glCreateQueries(GL_TIME_ELAPSED, 1, &query);
-  glBeginQuery(GL_TIME_ELAPSED, query);
+  // Wall clock around dispatch + finish: llvmpipe answers GL_TIME_ELAPSED queries on compute
+  // dispatches with ~0, so a timer query would not measure anything there.
+  const auto t0 = std::chrono::steady_clock::now();
   glDispatchCompute(GLuint((s.width + 7) / 8), GLuint((s.height + 7) / 8), 1);
-  glEndQuery(GL_TIME_ELAPSED);
   glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  glFinish();
+  const double dispatchMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   Image img(s.width, s.height);
   img.depth.resize(std::size_t(s.width) * s.height);
@@ -192,13 +195,10 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
                     img.depth.data());
   std::uint32_t samples = 0;
   glGetNamedBufferSubData(counter_.id(), 0, sizeof(samples), &samples);
-  GLuint64 ns = 0;
-  glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
-  glDeleteQueries(1, &query);
   gl::checkError("raycasting");
   if (stats) {
     stats->samples = samples;
-    stats->gpuMilliseconds = double(ns) * 1e-6;
+    stats->dispatchMilliseconds = dispatchMs;
     stats->key = key;
   }
   return img;

@@ -20,7 +20,7 @@ namespace easel {
 
 struct RaycastStats {
   std::uint64_t samples = 0;  // reconstructed samples, read back from the shader's counter
-  double gpuMilliseconds = 0.0;  // dispatch + finish, measured with a GL timer query
+  double dispatchMilliseconds = 0.0;  // wall clock of the dispatch until glFinish returns
   ShaderKey key;
 };
 

@@ -115,13 +115,14 @@ int run(int argc, char** argv) {
       job.settings.shading = shading;
       RaycastStats stats;
       for (int i = 0; i < warmup; ++i) gpu.render(job, &stats);
-      std::vector<double> ms;
+      std::vector<double> ms, dispatchMs;
       Image ours;
       for (int i = 0; i < frames; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
         ours = gpu.render(job, &stats);
         ms.push_back(std::chrono::duration<double, std::milli>(
                          std::chrono::steady_clock::now() - t0).count());
+        dispatchMs.push_back(stats.dispatchMilliseconds);
       }
       RenderJob noSkip = job;
       noSkip.settings.emptySpaceSkipping = false;
@@ -135,6 +136,7 @@ int run(int argc, char** argv) {
                             {"shading", shading},
                             {"easel_median_ms", median(ms)},
                             {"easel_frame_ms", ms},
+                            {"easel_dispatch_median_ms", median(dispatchMs)},
                             {"easel_samples", stats.samples},
                             {"easel_samples_without_skipping", full.samples},
                             {"device", ctx->description()},
