@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <regex>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "app/options.h"
@@ -33,6 +35,23 @@ struct RenderOptions {
   CommonRenderOptions common;
 };
 
+// The output must never replace or land inside a study the scene reads.
+void refuseToOverwriteInputs(const Scene& scene, const std::string& output) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::weakly_canonical(fs::absolute(output));
+  std::vector<std::string> inputs;
+  if (!scene.path.empty() && fs::exists(scene.path)) inputs.push_back(scene.path);
+  for (const auto& v : scene.volumes)
+    if (!v.file.empty()) inputs.push_back(v.file);
+  for (const auto& in : inputs) {
+    const fs::path p = fs::weakly_canonical(fs::absolute(in));
+    const bool inside = fs::is_directory(p) && out.parent_path().string().rfind(p.string(), 0) == 0;
+    if (out == p || inside)
+      throw Error(output + ": refusing to write the image " + (inside ? "into" : "over") +
+                  " the input " + in);
+  }
+}
+
 void run(const RenderOptions& o) {
   Scene scene = sceneForInput(o.input);
   if (!o.series.empty())
@@ -43,6 +62,7 @@ void run(const RenderOptions& o) {
   std::string output = o.output.empty() ? scene.output : o.output;
   if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
 
+  refuseToOverwriteInputs(scene, output);
   Frame frame = prepareFrame(scene);
   for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
 
@@ -88,11 +108,12 @@ void run(const RenderOptions& o) {
                o.input.c_str(), output.c_str(), image.width, image.height, variant.c_str(), ms,
                (unsigned long long)samples, device.c_str());
   if (!o.statsFile.empty()) {
+    const nlohmann::json stats = {{"input", o.input},     {"output", output},
+                                  {"width", image.width}, {"height", image.height},
+                                  {"ms", ms},             {"samples", samples},
+                                  {"variant", variant},   {"device", device}};
     std::ofstream s(o.statsFile);
-    s << "{\"input\": \"" << o.input << "\", \"output\": \"" << output << "\", \"width\": "
-      << image.width << ", \"height\": " << image.height << ", \"ms\": " << ms
-      << ", \"samples\": " << samples << ", \"variant\": \"" << variant << "\", \"device\": \""
-      << device << "\"}\n";
+    s << stats.dump(1) << "\n";
     if (!s) throw Error(o.statsFile + ": cannot write the stats file");
   }
 }

@@ -153,6 +153,10 @@ INSTANTIATE_TEST_SUITE_P(
                                                 {"phantom": "vessels"}]})") +
                      " -o /tmp/x.png",
                  "single-volume"},
+        BadInput{"output over the input",
+                 "render " + writeFile("in.json", R"({"version": 1, "volumes": [{"phantom": "torso"}]})") +
+                     " -o " + scratch("in.json").string(),
+                 "refusing"},
         BadInput{"bad backend", "render phantom:torso --backend vulkan -o /tmp/x.png",
                  "vulkan"}),
     [](const auto& p) {
