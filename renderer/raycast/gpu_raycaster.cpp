@@ -144,7 +144,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
                         float((n - 1) / (job.lut.hi - job.lut.lo)), float(n));
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
   const double dt = job.worldStep();
-  p.march = glm::vec4(float(dt), float(dt / job.opacityUnitDistance), float(s.earlyTermination),
+  p.march = glm::vec4(float(dt), float(stepInUnits), float(s.earlyTermination),
                       job.camera.orthographic ? 1.0f : 0.0f);
   const ShadingParams& sp = job.shadingParams;
   p.shadingCoeffs = glm::vec4(sp.ambient, sp.diffuse, sp.specular, sp.shininess);

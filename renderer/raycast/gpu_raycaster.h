@@ -19,7 +19,9 @@
 namespace easel {
 
 struct RaycastStats {
-  std::uint64_t samples = 0;  // reconstructed samples, read back from the shader's counter
+  // Reconstructed samples, read back from the shader's counter (a 32-bit atomic: it wraps past
+  // 4.29e9 samples, e.g. 2048^2 rays of over 1000 samples each).
+  std::uint64_t samples = 0;
   double dispatchMilliseconds = 0.0;  // wall clock of the dispatch until glFinish returns
   ShaderKey key;
 };
