@@ -41,22 +41,23 @@ void main() {
     int k = int(ceil(span.x / dt));
     int kEnd = int(floor(span.y / dt));
 #ifdef EMPTY_SPACE_SKIPPING
-    // The occupancy texel is read only when the ray enters another brick.
-    ivec3 brick = ivec3(-1);
-    bool occupied = false;
+    // The brick is looked up only when the ray passes the current brick's exit, so samples
+    // inside an occupied brick pay one comparison. Float error near a face at worst looks a
+    // brick up twice or keeps a sample of the neighbour: the 2-voxel margin of the min/max
+    // ranges covers both.
+    float brickEnd = -1.0;
 #endif
     while (k <= kEnd) {
       float t = float(k) * dt;
       vec3 p = o + d * t;
 #ifdef EMPTY_SPACE_SKIPPING
-      ivec3 b = brickOf(p);
-      if (b != brick) {
-        brick = b;
-        occupied = brickOccupied(b);
-      }
-      if (!occupied) {
-        k = max(k + 1, int(ceil(brickExit(b, o, d) / dt)));
-        continue;
+      if (t >= brickEnd) {
+        ivec3 b = brickOf(p);
+        brickEnd = brickExit(b, o, d);
+        if (!brickOccupied(b)) {
+          k = max(k + 1, int(ceil(brickEnd / dt)));
+          continue;
+        }
       }
 #endif
       ++samples;
