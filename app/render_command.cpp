@@ -95,6 +95,11 @@ void run(const RenderOptions& o) {
       std::printf("shader key:  %s\n", stats.key.name().c_str());
       for (const auto& [name, value] : stats.key.defines())
         std::printf("  #define %s %s\n", name.c_str(), value.c_str());
+      if (stats.occupiedBrickFraction >= 0.0)
+        std::printf("empty-space skipping: %.0f%% of bricks occupied under this TF -> %s\n",
+                    100.0 * stats.occupiedBrickFraction,
+                    stats.key.emptySpaceSkipping ? "used"
+                                                 : "left out (it only pays below 85%)");
       std::printf("variants compiled:\n");
       for (const auto& v : raycaster.compiledVariants()) std::printf("  %s\n", v.c_str());
       std::printf("GPU allocations (live):\n");

@@ -1,5 +1,6 @@
 #include "renderer/raycast/gpu_raycaster.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -85,14 +86,18 @@ void GpuRaycaster::uploadTf(const TfLut& lut) {
   tfContents_ = lut.rgba;
 }
 
-void GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block) {
+double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block) {
   if (vu.grid.dims[0] == 0 || vu.grid.block != block) {
     vu.grid = computeMinMaxGrid(*vu.volume, block);
     vu.occupancy = gl::Texture();
     vu.occupancyContents.clear();
   }
   std::vector<std::uint8_t> occ = occupancy(vu.grid, lut);
-  if (vu.occupancy && occ == vu.occupancyContents) return;
+  std::size_t occupied = 0;
+  for (std::uint8_t o : occ) occupied += o;
+  const double fraction = double(occupied) / double(std::max<std::size_t>(occ.size(), 1));
+  if (fraction > kSkippingPaysBelow) return fraction;  // the caller will not skip
+  if (vu.occupancy && occ == vu.occupancyContents) return fraction;
   const auto& g = vu.grid.dims;
   if (!vu.occupancy)
     vu.occupancy = gl::Texture::create3D(GL_R8UI, g[0], g[1], g[2], occ.size(),
@@ -107,6 +112,7 @@ void GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block
   glTextureParameteri(vu.occupancy.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl::checkError("uploading the occupancy grid");
   vu.occupancyContents = std::move(occ);
+  return fraction;
 }
 
 Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
@@ -118,13 +124,25 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
                 " is outside 1..16384");
   if (!(s.step > 0.0)) throw Error("render step must be positive");
 
-  const ShaderKey key = shaderKeyFor(s);
-  const gl::Program& prog = program(key);
+  ShaderKey key = shaderKeyFor(s);
   VolumeUpload& vu = upload(vol);
   const double stepInUnits = job.worldStep() / job.opacityUnitDistance;
   const TfLut& lut = key.opacityPerSample ? job.lut : job.lut.withCorrectedOpacity(stepInUnits);
   uploadTf(lut);
-  if (key.emptySpaceSkipping) uploadOccupancy(vu, job.lut, s.skipBlock);
+  double occupiedFraction = -1.0;
+  if (key.emptySpaceSkipping) {
+    occupiedFraction = uploadOccupancy(vu, job.lut, s.skipBlock);
+    // Skipping costs every ray a brick test at each brick face, and on SIMD hardware a group of
+    // rays only gains where all of them skip: with nearly every brick occupied it loses (CTA
+    // crop, 95% occupied: 150 ms with it, 120 ms without). Then the frame uses the variant
+    // without it, and the occupancy texture is let go.
+    if (occupiedFraction > kSkippingPaysBelow) {
+      key.emptySpaceSkipping = false;
+      vu.occupancy = gl::Texture();
+      vu.occupancyContents.clear();
+    }
+  }
+  const gl::Program& prog = program(key);
 
   // Parameters (float on the GPU; the camera frame is built in double first).
   RaycastParams p{};
@@ -200,6 +218,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
     stats->samples = samples;
     stats->dispatchMilliseconds = dispatchMs;
     stats->key = key;
+    stats->occupiedBrickFraction = occupiedFraction;
   }
   return img;
 }

@@ -24,7 +24,13 @@ struct RaycastStats {
   std::uint64_t samples = 0;
   double dispatchMilliseconds = 0.0;  // wall clock of the dispatch until glFinish returns
   ShaderKey key;
+  // Of the skip grid under this TF; -1 when skipping was not asked for. Above
+  // kSkippingPaysBelow the frame ran without skipping (key.emptySpaceSkipping false).
+  double occupiedBrickFraction = -1.0;
 };
+
+// Above this fraction of occupied bricks, empty-space skipping is left out of the frame's shader.
+inline constexpr double kSkippingPaysBelow = 0.85;
 
 class GpuRaycaster {
  public:
@@ -46,7 +52,8 @@ class GpuRaycaster {
   const gl::Program& program(const ShaderKey& key);
   VolumeUpload& upload(const Volume& volume);
   void uploadTf(const TfLut& lut);
-  void uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block);
+  // Returns the fraction of occupied bricks; uploads the occupancy only if skipping will be used.
+  double uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block);
 
   std::map<ShaderKey, gl::Program> programs_;
   std::unique_ptr<VolumeUpload> volume_;

@@ -58,7 +58,7 @@ std::filesystem::path dataRoot() {
 int run(int argc, char** argv) {
   CLI::App app{"Easel raycasting benchmark against VTK 9.1"};
   int size = 512, frames = 5, warmup = 1;
-  bool smoke = false, noPeer = false;
+  bool smoke = false, noPeer = false, noSkip = false;
   std::string casesArg = "bonsai,cta";
   std::string workDir = (std::filesystem::temp_directory_path() / "easel-bench").string();
   app.add_option("--size", size, "Image width and height");
@@ -68,6 +68,7 @@ int run(int argc, char** argv) {
   app.add_option("--work-dir", workDir, "Where specs, peer images and logs go");
   app.add_flag("--smoke", smoke, "One tiny frame of each case (CI's bench-smoke)");
   app.add_flag("--no-peer", noPeer, "Skip the VTK peer");
+  app.add_flag("--no-skip", noSkip, "Time Easel without empty-space skipping");
   CLI11_PARSE(app, argc, argv);
   if (smoke) {
     size = 48;
@@ -108,6 +109,7 @@ int run(int argc, char** argv) {
     scene.volumes.push_back(e);
     scene.render.width = scene.render.height = size;
     scene.render.step = 0.5;
+    scene.render.emptySpaceSkipping = !noSkip;
     Frame frame = prepareFrame(scene);
 
     for (bool shading : {false, true}) {
@@ -124,10 +126,10 @@ int run(int argc, char** argv) {
                          std::chrono::steady_clock::now() - t0).count());
         dispatchMs.push_back(stats.dispatchMilliseconds);
       }
-      RenderJob noSkip = job;
-      noSkip.settings.emptySpaceSkipping = false;
+      RenderJob unskipped = job;
+      unskipped.settings.emptySpaceSkipping = false;
       RaycastStats full;
-      gpu.render(noSkip, &full);
+      gpu.render(unskipped, &full);
 
       nlohmann::json row = {{"case", it->name},
                             {"volume", frame.volume->source},
@@ -138,6 +140,7 @@ int run(int argc, char** argv) {
                             {"easel_frame_ms", ms},
                             {"easel_dispatch_median_ms", median(dispatchMs)},
                             {"easel_samples", stats.samples},
+                            {"occupied_brick_fraction", stats.occupiedBrickFraction},
                             {"easel_samples_without_skipping", full.samples},
                             {"device", ctx->description()},
                             {"lp_num_threads", threads ? threads : ""}};

@@ -27,9 +27,27 @@ TEST_F(Skipping, SkipsSamplesWithoutChangingTheImage) {
     std::printf("block %d: %llu of %llu samples, max diff %.2e\n", block,
                 (unsigned long long)skipped.samples, (unsigned long long)full.samples,
                 e.maxError);
+    EXPECT_TRUE(skipped.key.emptySpaceSkipping) << "block " << block;
     EXPECT_LT(skipped.samples, full.samples / 2) << "block " << block;
     EXPECT_LE(e.maxError, 1.0 / 255.0) << "block " << block;
   }
+}
+
+TEST_F(Skipping, IsLeftOutWhenAlmostEveryBrickIsOccupied) {
+  const Volume v = test::blobVolume();
+  RenderJob job = test::blobJob(v, 32);
+  // Opaque from value 0 on: every brick is occupied, so skipping cannot pay.
+  job.lut = TransferFunction({{-1.0, {1, 1, 1, 0.05}}, {300.0, {1, 1, 1, 0.5}}}).bake(64);
+  job.settings.emptySpaceSkipping = true;
+  GpuRaycaster gpu;
+  RaycastStats stats;
+  const Image a = gpu.render(job, &stats);
+  EXPECT_GT(stats.occupiedBrickFraction, kSkippingPaysBelow);
+  EXPECT_FALSE(stats.key.emptySpaceSkipping);
+  for (const auto& alloc : gl::liveAllocations())
+    EXPECT_EQ(alloc.label.find("occupancy"), std::string::npos) << alloc.label;
+  job.settings.emptySpaceSkipping = false;
+  EXPECT_EQ(compareImages(a, gpu.render(job)).maxError, 0.0);
 }
 
 TEST_F(Skipping, AFullyTransparentTfTakesNoSamples) {
