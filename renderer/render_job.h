@@ -34,6 +34,16 @@ struct RenderJob {
   ShadingParams shadingParams;
 
   double worldStep() const { return settings.step * volume->minSpacing(); }
+  // The step in opacity unit distances: what opacity is corrected for.
+  double stepInUnits() const { return worldStep() / opacityUnitDistance; }
+  bool opacityPerSample() const {
+    return settings.opacityCorrection == OpacityCorrection::PerSample;
+  }
+  // The table both renderers sample: opacities corrected per entry for this step, unless the
+  // correction happens per sample.
+  TfLut classificationTable() const {
+    return opacityPerSample() ? lut : lut.withCorrectedOpacity(stepInUnits());
+  }
 };
 
 }  // namespace easel

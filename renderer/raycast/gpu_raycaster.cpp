@@ -96,7 +96,11 @@ double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int blo
   std::size_t occupied = 0;
   for (std::uint8_t o : occ) occupied += o;
   const double fraction = double(occupied) / double(std::max<std::size_t>(occ.size(), 1));
-  if (fraction > kSkippingPaysBelow) return fraction;  // the caller will not skip
+  if (fraction > kSkippingPaysBelow) {  // the frame will not skip: nothing to keep on the GPU
+    vu.occupancy = gl::Texture();
+    vu.occupancyContents.clear();
+    return fraction;
+  }
   if (vu.occupancy && occ == vu.occupancyContents) return fraction;
   const auto& g = vu.grid.dims;
   if (!vu.occupancy)
@@ -126,9 +130,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
 
   ShaderKey key = shaderKeyFor(s);
   VolumeUpload& vu = upload(vol);
-  const double stepInUnits = job.worldStep() / job.opacityUnitDistance;
-  const TfLut& lut = key.opacityPerSample ? job.lut : job.lut.withCorrectedOpacity(stepInUnits);
-  uploadTf(lut);
+  uploadTf(job.classificationTable());
   double occupiedFraction = -1.0;
   if (key.emptySpaceSkipping) {
     occupiedFraction = uploadOccupancy(vu, job.lut, s.skipBlock);
@@ -136,11 +138,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
     // rays only gains where all of them skip: with nearly every brick occupied it loses (CTA
     // crop, 95% occupied: 150 ms with it, 120 ms without). Then the frame uses the variant
     // without it, and the occupancy texture is let go.
-    if (occupiedFraction > kSkippingPaysBelow) {
-      key.emptySpaceSkipping = false;
-      vu.occupancy = gl::Texture();
-      vu.occupancyContents.clear();
-    }
+    if (occupiedFraction > kSkippingPaysBelow) key.emptySpaceSkipping = false;
   }
   const gl::Program& prog = program(key);
 
@@ -162,7 +160,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
                         float((n - 1) / (job.lut.hi - job.lut.lo)), float(n));
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
   const double dt = job.worldStep();
-  p.march = glm::vec4(float(dt), float(stepInUnits), float(s.earlyTermination),
+  p.march = glm::vec4(float(dt), float(job.stepInUnits()), float(s.earlyTermination),
                       job.camera.orthographic ? 1.0f : 0.0f);
   const ShadingParams& sp = job.shadingParams;
   p.shadingCoeffs = glm::vec4(sp.ambient, sp.diffuse, sp.specular, sp.shininess);

@@ -52,7 +52,8 @@ class GpuRaycaster {
   const gl::Program& program(const ShaderKey& key);
   VolumeUpload& upload(const Volume& volume);
   void uploadTf(const TfLut& lut);
-  // Returns the fraction of occupied bricks; uploads the occupancy only if skipping will be used.
+  // Returns the fraction of occupied bricks; keeps an occupancy texture only if skipping will be
+  // used (fraction <= kSkippingPaysBelow) and frees it otherwise.
   double uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block);
 
   std::map<ShaderKey, gl::Program> programs_;

@@ -44,9 +44,9 @@ Prepared prepare(const RenderJob& job) {
   p.worldToIndex = glm::inverse(job.volume->voxelToWorld);
   p.gradientToWorld = glm::transpose(glm::dmat3(p.worldToIndex));
   p.dt = job.worldStep();
-  p.stepInUnits = p.dt / job.opacityUnitDistance;
-  p.perSample = job.settings.opacityCorrection == OpacityCorrection::PerSample;
-  p.lut = p.perSample ? job.lut : job.lut.withCorrectedOpacity(p.stepInUnits);
+  p.stepInUnits = job.stepInUnits();
+  p.perSample = job.opacityPerSample();
+  p.lut = job.classificationTable();
   return p;
 }
 

@@ -1,10 +1,8 @@
 # Benchmarks: full runs through scripts/bench.sh; CI runs each once at tiny size (bench-smoke).
 add_executable(easel_bench_raycast raycast_bench.cpp peer_vtk.cpp)
-target_link_libraries(easel_bench_raycast PRIVATE easel_renderer easel_data easel_tf CLI11::CLI11
-  nlohmann_json::nlohmann_json)
-target_compile_definitions(easel_bench_raycast PRIVATE
-  EASEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" EASEL_DATA_DIR_DEFAULT="${EASEL_DATA_DIR_DEFAULT}")
-target_include_directories(easel_bench_raycast PRIVATE ${EASEL_ROOT})
+# easel_test_support: the same data root, source root and CI rule as the tests.
+target_link_libraries(easel_bench_raycast PRIVATE easel_renderer easel_data easel_tf
+  easel_test_support CLI11::CLI11 nlohmann_json::nlohmann_json)
 easel_warnings(easel_bench_raycast)
 
 add_test(NAME bench_smoke_raycast

@@ -8,10 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "data/io/load_volume.h"
+#include "tests/support/data_root.h"
 
-#ifndef EASEL_SOURCE_DIR
-#error "EASEL_SOURCE_DIR must be defined"
-#endif
 
 namespace easel::bench {
 
@@ -78,7 +76,8 @@ PeerResult runVtkPeer(const RenderJob& job, const TransferFunction& tf,
     std::ofstream(spec) << specFor(job, tf, raw.string()).dump(1);
   }
   std::ostringstream cmd;
-  cmd << "xvfb-run -a /usr/bin/python3 '" << EASEL_SOURCE_DIR << "/tests/peers/vtk_raycast.py'"
+  cmd << "xvfb-run -a /usr/bin/python3 '"
+      << (test::sourceRoot() / "tests/peers/vtk_raycast.py").string() << "'"
       << " --spec '" << spec.string() << "' --out-json '" << out.string() << "' --out-png '"
       << png.string() << "' --frames " << frames << " --warmup " << warmup << " > '"
       << log.string() << "' 2>&1";

@@ -23,6 +23,7 @@
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
 #include "tests/bench/peer_vtk.h"
+#include "tests/support/data_root.h"
 
 namespace easel::bench {
 namespace {
@@ -46,11 +47,6 @@ const std::vector<Case>& allCases() {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-std::filesystem::path dataRoot() {
-  if (const char* env = std::getenv("EASEL_DATA_DIR"); env && *env) return env;
-  return EASEL_DATA_DIR_DEFAULT;
 }
 
 }  // namespace
@@ -97,11 +93,11 @@ int run(int argc, char** argv) {
       e.phantom = it->phantom;
       if (smoke) e.phantomOptions.dims = {48, 48, 48};
     } else {
-      e.file = (dataRoot() / it->file).string();
+      e.file = (test::dataRoot() / it->file).string();
       if (!std::filesystem::exists(e.file)) {
         std::fprintf(stderr, "%-8s skipped: %s not found (set EASEL_DATA_DIR)\n",
                      it->name.c_str(), e.file.c_str());
-        if (std::getenv("CI")) ++failures;
+        if (test::runningInCi()) ++failures;
         continue;
       }
     }
