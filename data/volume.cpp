@@ -77,6 +77,7 @@ void Volume::setStored(int i, int j, int k, double v, int c) {
     case VoxelType::F32: as<float>()[idx] = float(v); break;
   }
   statsValid_ = false;
+  ++revision_;
 }
 
 glm::dvec3 Volume::spacing() const {

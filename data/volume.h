@@ -11,11 +11,15 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+
+#include "data/histogram_cache.h"
+#include "data/histogram_options.h"
 
 namespace easel {
 
@@ -81,7 +85,21 @@ class Volume {
   ValueRange valueRange() const;
   // Number of NaN/Inf voxels (F32 only). Renderers treat them as transparent.
   std::size_t nonFiniteCount() const;
-  void invalidateStatistics() { statsValid_ = false; }
+  void invalidateStatistics() {
+    statsValid_ = false;
+    ++revision_;
+    histograms_.clear();
+  }
+  // Changes whenever the voxels are known to have changed (setStored, invalidateStatistics);
+  // derived data computed at one revision is stale at another.
+  std::uint64_t revision() const { return revision_; }
+
+  // Global and per-brick histograms of the physical values (data/volume_histograms.h), computed
+  // on the first request for these options and shared until the voxels or the rescale change.
+  // Thread-safe for concurrent requests.
+  std::shared_ptr<const VolumeHistograms> histograms(const HistogramOptions& options = {}) const {
+    return histograms_.get(*this, options);
+  }
 
   // Provenance and non-fatal findings a user should see (e.g. values above BitsStored).
   std::string source;
@@ -100,6 +118,8 @@ class Volume {
   mutable bool statsValid_ = false;
   mutable ValueRange stored_{};
   mutable std::size_t nonFinite_ = 0;
+  std::uint64_t revision_ = 0;
+  mutable HistogramCache histograms_;
 };
 
 // LPS <-> RAS: flip x and y.

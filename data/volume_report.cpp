@@ -9,25 +9,6 @@
 
 namespace easel {
 
-Histogram computeHistogram(const Volume& v, int bins) {
-  Histogram h;
-  const ValueRange r = v.valueRange();
-  h.lo = r.min;
-  h.hi = r.max > r.min ? r.max : r.min + 1.0;
-  h.counts.assign(std::size_t(std::max(bins, 1)), 0);
-  const auto& d = v.dims();
-  const double scale = double(h.counts.size()) / (h.hi - h.lo);
-  for (int k = 0; k < d[2]; ++k)
-    for (int j = 0; j < d[1]; ++j)
-      for (int i = 0; i < d[0]; ++i) {
-        const double x = v.value(i, j, k);
-        if (!std::isfinite(x)) continue;
-        const auto b = std::size_t(std::clamp((x - h.lo) * scale, 0.0, double(bins - 1)));
-        ++h.counts[b];
-      }
-  return h;
-}
-
 std::string orientationCode(const Volume& v) {
   static const char* pos = "LPS";
   static const char* neg = "RAI";
@@ -40,21 +21,6 @@ std::string orientationCode(const Volume& v) {
     code += c[best] >= 0.0 ? pos[best] : neg[best];
   }
   return code;
-}
-
-std::string formatHistogram(const Histogram& h, int width) {
-  std::ostringstream out;
-  const double peak = double(*std::max_element(h.counts.begin(), h.counts.end()));
-  const double binWidth = (h.hi - h.lo) / double(h.counts.size());
-  char line[160];
-  for (std::size_t b = 0; b < h.counts.size(); ++b) {
-    const double c = double(h.counts[b]);
-    const int bar = c > 0 ? std::max(1, int(width * std::log1p(c) / std::log1p(peak))) : 0;
-    std::snprintf(line, sizeof line, "  %10.1f .. %10.1f %12llu ", h.lo + b * binWidth,
-                  h.lo + (b + 1) * binWidth, (unsigned long long)h.counts[b]);
-    out << line << std::string(std::size_t(bar), '#') << "\n";
-  }
-  return out.str();
 }
 
 std::string describeVolume(const Volume& v) {
@@ -99,7 +65,6 @@ std::string describeVolume(const Volume& v) {
   if (v.nonFiniteCount() > 0)
     out << "non-finite:   " << v.nonFiniteCount() << " NaN/Inf voxels (rendered transparent)\n";
   for (const auto& w : v.warnings) out << "warning:      " << w << "\n";
-  out << "histogram (value, log-scaled bars):\n" << formatHistogram(computeHistogram(v, 24));
   return out.str();
 }
 

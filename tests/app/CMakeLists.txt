@@ -1,6 +1,6 @@
 easel_add_test(NAME easel_cli_tests
   SOURCES cli_test.cpp
-  LIBS easel_data
+  LIBS easel_data nlohmann_json::nlohmann_json
   LABELS gpu)
 target_compile_definitions(easel_cli_tests PRIVATE EASEL_EXE="$<TARGET_FILE:easel>")
 add_dependencies(easel_cli_tests easel)

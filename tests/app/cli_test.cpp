@@ -8,6 +8,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "data/io/load_volume.h"
 #include "tests/support/data_root.h"
 
@@ -91,6 +93,54 @@ TEST(Cli, InfoOfAPhantomPrintsGeometryValuesAndHistogram) {
     EXPECT_NE(r.output.find(s), std::string::npos) << s;
 }
 
+TEST(Cli, InfoHistogramTakesBinsAndScale) {
+  const CliRun log = easel("info phantom:torso --bins 8");
+  ASSERT_EQ(log.exitCode, 0) << log.output;
+  EXPECT_NE(log.output.find("histogram (value, log-scaled bars, 8 bins)"), std::string::npos)
+      << log.output;
+  const CliRun linear = easel("info phantom:torso --bins 8 --linear");
+  ASSERT_EQ(linear.exitCode, 0) << linear.output;
+  EXPECT_NE(linear.output.find("linear-scaled bars"), std::string::npos) << linear.output;
+  // The same counts either way; only the bars differ.
+  EXPECT_NE(log.output, linear.output);
+}
+
+TEST(Cli, InfoRegionPrintsTheHistogramOfTheVoxelBox) {
+  const CliRun r = easel("info phantom:torso --bins 16 --region 10,20,30,50,60,40");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("region [10, 50) x [20, 60) x [30, 40), 16000 voxels"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, InfoJsonHasTheFactsAndTheHistogramEdgesAndCounts) {
+  const CliRun r = easel("info phantom:torso --json --bins 12 --region 0,0,0,64,64,64");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["dimensions"], nlohmann::json::array({128, 128, 128}));
+  EXPECT_TRUE(j.contains("valueRange"));
+  EXPECT_TRUE(j.contains("rescale"));
+  const auto& h = j["histogram"];
+  const int bins = h["bins"];
+  EXPECT_LE(bins, 12);
+  ASSERT_EQ(h["edges"].size(), std::size_t(bins) + 1);
+  ASSERT_EQ(h["counts"].size(), std::size_t(bins));
+  EXPECT_EQ(h["scale"], "log");
+  std::uint64_t total = h["nonFinite"];
+  for (const auto& c : h["counts"]) total += c.get<std::uint64_t>();
+  EXPECT_EQ(total, 128u * 128u * 128u);
+  const double lo = h["edges"][0], hi = h["edges"][bins];
+  EXPECT_LE(lo, j["valueRange"][0].get<double>());
+  EXPECT_GE(hi, j["valueRange"][1].get<double>());
+
+  const auto& region = j["regionHistogram"];
+  EXPECT_EQ(region["box"]["max"], nlohmann::json::array({64, 64, 64}));
+  EXPECT_EQ(region["edges"], h["edges"]);  // comparable with the global histogram
+  std::uint64_t inBox = region["nonFinite"];
+  for (const auto& c : region["counts"]) inBox += c.get<std::uint64_t>();
+  EXPECT_EQ(inBox, 64u * 64u * 64u);
+}
+
 TEST(Cli, ViewerWindowShowsWhatTheHeadlessRendererDraws) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
@@ -158,7 +208,14 @@ INSTANTIATE_TEST_SUITE_P(
                      " -o " + scratch("in.json").string(),
                  "refusing"},
         BadInput{"bad backend", "render phantom:torso --backend vulkan -o /tmp/x.png",
-                 "vulkan"}),
+                 "vulkan"},
+        BadInput{"zero bins", "info phantom:torso --bins 0", "--bins 0: must be 1..1048576"},
+        BadInput{"too many bins", "info phantom:torso --bins 2000000", "--bins 2000000"},
+        BadInput{"log and linear", "info phantom:torso --log --linear", "contradict"},
+        BadInput{"malformed region", "info phantom:torso --region 1,2,3", "x0,y0,z0,x1,y1,z1"},
+        BadInput{"region outside", "info phantom:torso --region 0,0,0,129,10,10",
+                 "leaves the volume along x"},
+        BadInput{"empty region", "info phantom:torso --region 0,0,5,10,10,5", "empty along z"}),
     [](const auto& p) {
       std::string n = p.param.what;
       for (char& ch : n)
