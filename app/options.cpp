@@ -5,7 +5,10 @@
 #include <cstdlib>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "data/error.h"
+#include "tf/tf_file.h"
 #include "renderer/gl/objects.h"
 
 namespace easel::app {
@@ -22,6 +25,16 @@ void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o) {
                  "Stop a ray when its opacity reaches this (1 = never)");
   cmd.add_option("--opacity-correction", o.opacityCorrection,
                  "Opacity correction for the step: table (per TF entry) or per-sample");
+  cmd.add_option("--tf-eval", o.tfEvaluation,
+                 "Transfer-function evaluation: table (baked) or analytic (from the widgets)");
+  cmd.add_option("--tf-table-size", o.tfTableSize, "Entries of the baked TF table (2..65536)");
+  cmd.add_option("--classification", o.classification,
+                 "post (default), pre (blurry baseline) or pre-integrated");
+  cmd.add_option("--preintegration-size", o.preIntegrationSize,
+                 "Entries per axis of the pre-integration table (2..4096)");
+  cmd.add_option("--tf", o.tfFile,
+                 "Transfer-function file for every volume (Easel JSON, ParaView colour map, "
+                 "Slicer .vp)");
   cmd.add_option("--backend", o.backend,
                  "GL backend: auto, egl-device, egl-surfaceless, osmesa, glfw "
                  "(default: $EASEL_GL_BACKEND or auto)");
@@ -66,11 +79,47 @@ void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
                   "': expected table or per-sample");
     s.opacityCorrection = *c;
   }
+  if (!o.tfEvaluation.empty()) {
+    const auto e = tfEvaluationFromName(o.tfEvaluation);
+    if (!e) throw Error("--tf-eval '" + o.tfEvaluation + "': expected table or analytic");
+    s.tfEvaluation = *e;
+  }
+  if (o.tfTableSize) {
+    if (*o.tfTableSize < 2 || *o.tfTableSize > 65536)
+      throw Error("--tf-table-size " + std::to_string(*o.tfTableSize) + ": must be 2..65536");
+    s.tfTableSize = *o.tfTableSize;
+  }
+  if (!o.classification.empty()) {
+    const auto c = classificationFromName(o.classification);
+    if (!c)
+      throw Error("--classification '" + o.classification +
+                  "': expected post, pre or pre-integrated");
+    s.classification = *c;
+  }
+  if (o.preIntegrationSize) {
+    if (*o.preIntegrationSize < 2 || *o.preIntegrationSize > 4096)
+      throw Error("--preintegration-size " + std::to_string(*o.preIntegrationSize) +
+                  ": must be 2..4096");
+    s.preIntegrationSize = *o.preIntegrationSize;
+  }
   if (o.earlyTermination) {
     if (!(*o.earlyTermination > 0.0 && *o.earlyTermination <= 1.0))
       throw Error("--early-termination must be in (0, 1]");
     s.earlyTermination = *o.earlyTermination;
   }
+}
+
+void applyTransferFunctionFile(const CommonRenderOptions& o, Scene& scene) {
+  if (o.tfFile.empty()) return;
+  TransferFunctionSpec spec;
+  spec.name = "--tf " + o.tfFile;
+  spec.file = o.tfFile;
+  spec.json = nlohmann::json{{"file", o.tfFile}}.dump();
+  spec.where = "--tf";
+  spec.source = "--tf";
+  (void)transferFunctionFromSpec(spec);  // a bad file is reported before anything is loaded
+  scene.transferFunctions[spec.name] = spec;
+  for (auto& v : scene.volumes) v.transferFunction = spec.name;
 }
 
 gl::Backend backendFromOptions(const CommonRenderOptions& o) {

@@ -22,6 +22,11 @@ struct CommonRenderOptions {
   std::optional<int> skipBlock;
   std::optional<double> earlyTermination;
   std::string opacityCorrection;
+  std::string tfEvaluation;
+  std::optional<int> tfTableSize;
+  std::string classification;
+  std::optional<int> preIntegrationSize;
+  std::string tfFile;                // a TF file (Easel, ParaView or Slicer) for every volume
   std::string backend;
   std::optional<double> gpuBudgetMiB;
 };
@@ -29,6 +34,8 @@ struct CommonRenderOptions {
 void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o);
 // Options given on the command line override the scene's render settings.
 void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s);
+// --tf FILE: that function (loaded and checked now) for every volume of the scene.
+void applyTransferFunctionFile(const CommonRenderOptions& o, Scene& scene);
 gl::Backend backendFromOptions(const CommonRenderOptions& o);
 void applyGpuBudget(const CommonRenderOptions& o);
 

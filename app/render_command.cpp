@@ -56,8 +56,11 @@ void run(const RenderOptions& o) {
   Scene scene = sceneForInput(o.input);
   if (!o.series.empty())
     for (auto& v : scene.volumes) v.series = o.series;
+  if (!o.preset.empty() && !o.common.tfFile.empty())
+    throw Error("--preset and --tf both choose the transfer function; give one");
   if (!o.preset.empty())
     for (auto& v : scene.volumes) v.transferFunction = o.preset;
+  applyTransferFunctionFile(o.common, scene);
   applyCommonOptions(o.common, scene.render);
   std::string output = o.output.empty() ? scene.output : o.output;
   if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");

@@ -51,6 +51,7 @@ struct Interaction {
 
 void run(const ViewOptions& o) {
   Scene scene = sceneForInput(o.input);
+  applyTransferFunctionFile(o.common, scene);
   applyCommonOptions(o.common, scene.render);
   if (o.common.size.empty()) scene.render.width = scene.render.height = 512;
   Frame frame = prepareFrame(scene);

@@ -5,10 +5,16 @@ add_library(easel_data
   camera.cpp
   image.cpp
   volume_report.cpp
+  histogram.cpp
+  histogram_cache.cpp
+  histogram_format.cpp
+  volume_histograms.cpp
+  suggest.cpp
 )
 target_include_directories(easel_data PUBLIC ${EASEL_ROOT})
 target_link_libraries(easel_data PUBLIC glm::glm)
 easel_warnings(easel_data)
 add_subdirectory(io)
 add_subdirectory(phantom)
+add_subdirectory(json)
 add_subdirectory(scene)

@@ -5,6 +5,8 @@
 #include "data/error.h"
 #include "data/io/load_volume.h"
 #include "data/phantom/phantom.h"
+#include "tf/presets.h"
+#include "tf/tf_file.h"
 
 namespace easel {
 
@@ -26,10 +28,12 @@ TransferFunction defaultTransferFunction(const Volume& v) {
   if (r.min <= -500.0) return presetTransferFunction("ct-bone");
   // A ramp over the upper 70% of the range: the lowest values are usually background.
   const double lo = r.min + 0.3 * (r.max - r.min), hi = std::max(r.max, lo + 1e-6);
-  return TransferFunction({{lo, {0.8, 0.6, 0.4, 0.0}},
-                           {lo + 0.5 * (hi - lo), {0.9, 0.8, 0.6, 0.1}},
-                           {hi, {1.0, 1.0, 1.0, 0.6}}},
-                          "default ramp");
+  Widget ramp;
+  ramp.shape = WidgetShape::Ramp;
+  ramp.p = {lo, hi, 0.0, 0.0};
+  ramp.colour = {0.95, 0.9, 0.8};
+  ramp.opacity = 0.6;
+  return TransferFunction({ramp}, CombineRule::MaxOpacity, "default ramp");
 }
 
 TransferFunction resolveTransferFunction(const Scene& scene, const VolumeEntry& entry,
@@ -37,11 +41,7 @@ TransferFunction resolveTransferFunction(const Scene& scene, const VolumeEntry& 
   const std::string& name = entry.transferFunction;
   if (name.empty()) return defaultTransferFunction(volume);
   if (auto it = scene.transferFunctions.find(name); it != scene.transferFunctions.end()) {
-    const TransferFunctionSpec& spec = it->second;
-    TransferFunction tf = spec.preset.empty() ? TransferFunction(spec.points, spec.name)
-                                              : presetTransferFunction(spec.preset);
-    tf.opacityUnitDistance = spec.opacityUnitDistance;
-    return tf;
+    return transferFunctionFromSpec(it->second);
   }
   try {
     return presetTransferFunction(name);
@@ -57,7 +57,11 @@ Camera defaultCamera(const Volume& v) {
 
 Scene sceneForInput(const std::string& input) {
   const std::filesystem::path p(input);
-  if (p.extension() == ".json") return loadScene(p, presetNames());
+  if (p.extension() == ".json") {
+    Scene scene = loadScene(p, presetNames());
+    checkTransferFunctions(scene);
+    return scene;
+  }
   Scene scene;
   VolumeEntry e;
   if (input.rfind("phantom:", 0) == 0)
@@ -84,10 +88,10 @@ Frame prepareFrame(const Scene& scene) {
   f.volume = std::make_unique<Volume>(loadSceneVolume(scene.volumes[0]));
   f.transferFunction = resolveTransferFunction(scene, scene.volumes[0], *f.volume);
   f.job.volume = f.volume.get();
-  f.job.lut = f.transferFunction.bake(1024);
-  f.job.opacityUnitDistance = f.transferFunction.opacityUnitDistance;
   f.job.camera = scene.camera ? *scene.camera : defaultCamera(*f.volume);
   f.job.settings = scene.render;
+  setTransferFunction(f.job, f.transferFunction);
+  f.job.checkSupported();
   return f;
 }
 

@@ -6,7 +6,11 @@
 //    dt = step * minSpacing, so sample positions do not depend on where a ray enters;
 //  - reconstruction in index space (nearest / trilinear / cubic B-spline, clamp to edge);
 //    a sample whose kernel touches a non-finite voxel is transparent;
-//  - post-classification through the baked TF table (linear interpolation);
+//  - classification (RenderSettings::classification): post (after reconstruction; default),
+//    pre (at the voxels, opacity-weighted trilinear: the blurry baseline) or pre-integrated
+//    (per segment between consecutive samples, from tf/preintegration.h's table);
+//  - evaluation (RenderSettings::tfEvaluation) through the baked table (1D, or 2D over value and
+//    gradient magnitude; linear/bilinear interpolation) or analytically from the widgets;
 //  - opacity correction a' = 1 - (1 - a)^(dt / unitDistance), in a form stable for tiny steps;
 //  - optional Blinn-Phong headlight shading from central differences (one voxel) of the
 //    reconstructed physical value, the gradient mapped to world by the inverse transpose;
@@ -14,6 +18,7 @@
 #include "data/camera.h"
 #include "data/scene/scene.h"
 #include "data/volume.h"
+#include "tf/preintegration.h"
 #include "tf/transfer_function.h"
 
 namespace easel {
@@ -27,7 +32,10 @@ struct ShadingParams {
 
 struct RenderJob {
   const Volume* volume = nullptr;
-  TfLut lut;
+  // The function: analytic evaluation, 2D tables and pre-integration need it. A job built from
+  // a 1D table alone (tests) leaves it empty and can use only the 1D table paths.
+  TransferFunction tf;
+  TfLut lut;  // tf baked at settings.tfTableSize entries (or given directly)
   double opacityUnitDistance = 1.0;  // mm
   Camera camera;
   RenderSettings settings;
@@ -44,6 +52,25 @@ struct RenderJob {
   TfLut classificationTable() const {
     return opacityPerSample() ? lut : lut.withCorrectedOpacity(stepInUnits());
   }
+  // The 2D table of a 2D function: settings.tfTableSize by a quarter of it (gradient magnitude
+  // needs fewer entries than value), opacities corrected like the 1D table's.
+  TfLut2D classificationTable2D() const;
+  // An upper bound of the opacity for values in [a, b], for empty-space skipping, from what the
+  // frame samples (the table, or the widgets when evaluation is analytic).
+  double maxOpacity(double a, double b) const;
+  // The pre-integration table for this step (tf/preintegration.h). It spans the volume's
+  // value range as well as the table's: a segment from a value outside the table would
+  // otherwise be clamped to its end, shortening the part of it that lies outside.
+  PreIntegrationTable preIntegrationTable() const;
+
+  // Throws easel::Error for combinations that do not exist, saying what to change: analytic or
+  // 2D evaluation without the function's widgets, pre-integration of a 2D function, pre-
+  // classification with the cubic kernel or of a 2D function, two-channel functions (their
+  // volumes come with dual-energy support).
+  void checkSupported() const;
 };
+
+// The job for the table resolution in `settings`: bakes `tf` (1D functions) and keeps it.
+void setTransferFunction(RenderJob& job, const TransferFunction& tf);
 
 }  // namespace easel

@@ -2,8 +2,6 @@
 # in the .cpp files (it is slow to compile), never in scene.h.
 target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/scene.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/json_locator.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_parse.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_write.cpp
 )
-target_link_libraries(easel_data PRIVATE nlohmann_json::nlohmann_json)

@@ -5,15 +5,6 @@
 namespace easel {
 
 namespace {
-std::string composeMessage(const std::string& file, int line, int column,
-                           const std::string& pointer, const std::string& what) {
-  std::string m = file + ":" + std::to_string(line);
-  if (column > 0) m += ":" + std::to_string(column);
-  m += ": ";
-  if (!pointer.empty()) m += pointer + ": ";
-  return m + what;
-}
-
 // Collects the first difference; later comparisons are skipped once one is found.
 class Differ {
  public:
@@ -44,18 +35,14 @@ void compareRender(Differ& d, const RenderSettings& a, const RenderSettings& b) 
   d("render.empty_space_skipping", a.emptySpaceSkipping, b.emptySpaceSkipping);
   d("render.skip_block", a.skipBlock, b.skipBlock);
   d("render.opacity_correction", a.opacityCorrection, b.opacityCorrection);
+  d("render.tf_evaluation", a.tfEvaluation, b.tfEvaluation);
+  d("render.tf_table_size", a.tfTableSize, b.tfTableSize);
+  d("render.classification", a.classification, b.classification);
+  d("render.preintegration_size", a.preIntegrationSize, b.preIntegrationSize);
   d("render.background", a.background, b.background);
   d("render.early_termination", a.earlyTermination, b.earlyTermination);
 }
 }  // namespace
-
-SceneError::SceneError(std::string file, int line, std::string pointer, const std::string& what,
-                       int column)
-    : Error(composeMessage(file, line, column, pointer, what)),
-      file_(std::move(file)),
-      line_(line),
-      column_(column),
-      pointer_(std::move(pointer)) {}
 
 const char* kernelName(Kernel k) {
   switch (k) {
@@ -64,6 +51,32 @@ const char* kernelName(Kernel k) {
     case Kernel::TricubicBSpline: return "tricubic";
   }
   return "?";
+}
+
+const char* tfEvaluationName(TfEvaluation e) {
+  return e == TfEvaluation::Table ? "table" : "analytic";
+}
+
+std::optional<TfEvaluation> tfEvaluationFromName(const std::string& name) {
+  for (TfEvaluation e : {TfEvaluation::Table, TfEvaluation::Analytic})
+    if (name == tfEvaluationName(e)) return e;
+  return std::nullopt;
+}
+
+const char* classificationName(Classification c) {
+  switch (c) {
+    case Classification::Post: return "post";
+    case Classification::Pre: return "pre";
+    case Classification::PreIntegrated: return "pre-integrated";
+  }
+  return "?";
+}
+
+std::optional<Classification> classificationFromName(const std::string& name) {
+  for (Classification c :
+       {Classification::Post, Classification::Pre, Classification::PreIntegrated})
+    if (name == classificationName(c)) return c;
+  return std::nullopt;
 }
 
 const char* opacityCorrectionName(OpacityCorrection c) {
@@ -113,13 +126,10 @@ std::string sceneDifference(const Scene& a, const Scene& b) {
       continue;
     }
     const TransferFunctionSpec& y = it->second;
-    d(p + ".preset", x.preset, y.preset);
-    d(p + ".opacity_unit_distance", x.opacityUnitDistance, y.opacityUnitDistance);
-    d(p + ".points.size", x.points.size(), y.points.size());
-    for (std::size_t k = 0; k < x.points.size() && k < y.points.size(); ++k) {
-      d(p + ".points[" + std::to_string(k) + "]", x.points[k].value, y.points[k].value);
-      d(p + ".points[" + std::to_string(k) + "]", x.points[k].rgba, y.points[k].rgba);
-    }
+    d(p + ".file", x.file, y.file);
+    // Files are compared by what they name; inline documents by their JSON (dumped compactly
+    // with sorted keys, so formatting does not count).
+    if (x.file.empty() && y.file.empty()) d(p, x.json, y.json);
   }
   d("camera", a.camera.has_value(), b.camera.has_value());
   if (a.camera && b.camera) compareCamera(d, *a.camera, *b.camera);

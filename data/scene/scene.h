@@ -4,6 +4,7 @@
 // can point back into the scene file. Loading the referenced files is data/io's job.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,8 @@
 #include "data/camera.h"
 #include "data/control_point.h"
 #include "data/error.h"
+#include "data/json/json_error.h"
+#include "data/json/json_locator.h"
 #include "data/phantom/phantom_options.h"
 
 namespace easel {
@@ -31,6 +34,23 @@ enum class OpacityCorrection { Table, PerSample };
 const char* opacityCorrectionName(OpacityCorrection c);
 std::optional<OpacityCorrection> opacityCorrectionFromName(const std::string& name);
 
+// How the renderers evaluate the transfer function per sample: through a baked table (one
+// fetch, the table's resolution limits accuracy) or analytically from the widgets (exact,
+// cost grows with the widget count).
+enum class TfEvaluation { Table, Analytic };
+const char* tfEvaluationName(TfEvaluation e);  // "table", "analytic"
+std::optional<TfEvaluation> tfEvaluationFromName(const std::string& name);
+
+// Where classification happens relative to reconstruction: after it (post, the default), before
+// it at the voxels (pre: the blurry baseline, trilinear/nearest only), or per ray segment
+// between samples with the TF integrated along the segment (pre-integrated, 1D TFs only).
+enum class Classification { Post, Pre, PreIntegrated };
+const char* classificationName(Classification c);  // "post", "pre", "pre-integrated"
+std::optional<Classification> classificationFromName(const std::string& name);
+
+// Default table resolution: chosen from the measured error/cost figures (docs/benchmarks.md).
+inline constexpr int kDefaultTfTableSize = 1024;
+
 struct RenderSettings {
   int width = 512;
   int height = 512;
@@ -40,18 +60,29 @@ struct RenderSettings {
   bool emptySpaceSkipping = true;
   int skipBlock = 8;                    // voxels per min/max cell edge
   OpacityCorrection opacityCorrection = OpacityCorrection::Table;
+  TfEvaluation tfEvaluation = TfEvaluation::Table;
+  int tfTableSize = kDefaultTfTableSize;  // entries of the 1D table (per axis for 2D: a quarter)
+  Classification classification = Classification::Post;
+  int preIntegrationSize = 256;         // entries per axis of the pre-integration table
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
   // Stop a ray when its opacity reaches this (1: never). 1 - 1/255: what is left behind cannot
   // change an 8-bit pixel by more than one level (VTK uses the same threshold).
   double earlyTermination = 1.0 - 1.0 / 255.0;
 };
 
+// A transfer function as a scene gives it: inline, as a TF document (tf/tf_file.h, with widgets,
+// points or a preset), or as {"file": ...} naming a TF file (Easel, ParaView or 3D Slicer).
+// Documents are parsed by easel_tf, which easel_data must not link, so the entry keeps its JSON
+// and the locator of the scene text: the TF layer then names the scene's lines in its errors.
 struct TransferFunctionSpec {
   std::string name;
-  std::string preset;                   // one of presetNames(), or empty
-  std::vector<ControlPoint> points;     // used when preset is empty
-  double opacityUnitDistance = 1.0;     // mm
+  std::string json;                     // the entry's JSON as written (compact dump)
+  std::string file;                     // {"file": ...} entries, resolved against the scene dir
+  std::string preset;                   // {"preset": ...} entries
   std::string where;                    // e.g. "scene.json:12 (/transfer_functions/bone)"
+  std::string source;                   // the scene file
+  std::string pointer;                  // the entry's JSON pointer in it
+  std::shared_ptr<const JsonLocator> locator;  // lines of the scene text
 };
 
 struct VolumeEntry {
@@ -90,24 +121,8 @@ struct Scene {
   std::string renderWhere;
 };
 
-// A scene file that is valid JSON but not a valid scene, or not valid JSON at all. The message
-// reads "scene.json:14: /volumes/0/transform: expected 16 numbers, got 9" (syntax errors:
-// "scene.json:3:7: invalid JSON: ..."), so editors and terminals can jump to it.
-class SceneError : public Error {
- public:
-  SceneError(std::string file, int line, std::string pointer, const std::string& what,
-             int column = 0);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  int column() const { return column_; }  // syntax errors only, else 0
-  const std::string& pointer() const { return pointer_; }
-
- private:
-  std::string file_;
-  int line_;
-  int column_;
-  std::string pointer_;
-};
+// Scene files report errors as JsonError (data/json/json_error.h) with file, line and pointer.
+using SceneError = JsonError;
 
 // Parses a scene from JSON text. `sourceName` names the text in messages and `where` strings,
 // and relative volume/mesh paths resolve against its directory (lexically; nothing is opened).

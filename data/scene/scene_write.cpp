@@ -1,12 +1,12 @@
 // Scene -> JSON text, and atomic scene files.
-#include <atomic>
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include "data/json/json_file_write.h"
+#include "data/json/json_print.h"
 #include "data/scene/scene.h"
 
 namespace easel {
@@ -89,16 +89,8 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   if (!s.transferFunctions.empty()) {
     Json tfs = Json::object();
     for (const auto& [name, tf] : s.transferFunctions) {
-      Json e;
-      if (!tf.preset.empty()) {
-        e["preset"] = tf.preset;
-      } else {
-        Json points = Json::array();
-        for (const ControlPoint& p : tf.points)
-          points.push_back(array({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a}));
-        e["points"] = points;
-      }
-      e["opacity_unit_distance"] = tf.opacityUnitDistance;
+      Json e = tf.json.empty() ? Json::object() : Json::parse(tf.json);
+      if (!tf.file.empty()) e["file"] = relativePath(tf.file, baseDir, absolutize);
       tfs[name] = e;
     }
     j["transfer_functions"] = tfs;
@@ -126,6 +118,10 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   e["empty_space_skipping"] = r.emptySpaceSkipping;
   e["skip_block"] = r.skipBlock;
   e["opacity_correction"] = opacityCorrectionName(r.opacityCorrection);
+  e["tf_evaluation"] = tfEvaluationName(r.tfEvaluation);
+  e["tf_table_size"] = r.tfTableSize;
+  e["classification"] = classificationName(r.classification);
+  e["preintegration_size"] = r.preIntegrationSize;
   e["background"] = vec(r.background);
   e["early_termination"] = r.earlyTermination;
   j["render"] = e;
@@ -133,66 +129,10 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   return j;
 }
 
-bool isScalarArray(const Json& j) {
-  for (const auto& e : j)
-    if (e.is_structured()) return false;
-  return true;
-}
-
-// Like dump(2), but an array of scalars stays on one line: a transform reads as 16 numbers,
-// not 16 lines. Scalars use nlohmann's dump, whose doubles round-trip exactly.
-void print(std::ostringstream& out, const Json& j, int indent) {
-  const std::string pad(std::size_t(indent), ' ');
-  if (j.is_object() && !j.empty()) {
-    out << "{\n";
-    bool first = true;
-    for (const auto& [key, value] : j.items()) {
-      out << (first ? "" : ",\n") << pad << "  " << Json(key).dump() << ": ";
-      print(out, value, indent + 2);
-      first = false;
-    }
-    out << "\n" << pad << "}";
-  } else if (j.is_array() && !j.empty() && !isScalarArray(j)) {
-    out << "[\n";
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      out << (i ? ",\n" : "") << pad << "  ";
-      print(out, j[i], indent + 2);
-    }
-    out << "\n" << pad << "]";
-  } else if (j.is_array()) {
-    out << "[";
-    for (std::size_t i = 0; i < j.size(); ++i) out << (i ? ", " : "") << j[i].dump();
-    out << "]";
-  } else {
-    out << j.dump();
-  }
-}
-
 std::string text(const Scene& s, const fs::path& baseDir, bool absolutize) {
-  std::ostringstream out;
-  print(out, toJson(s, baseDir, absolutize), 0);
-  out << "\n";
-  return out.str();
+  return prettyJson(toJson(s, baseDir, absolutize));
 }
 
-// An existing target may only be replaced if it already is a scene.
-void checkReplaceable(const fs::path& path) {
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (!fs::exists(status)) return;
-  if (!fs::is_regular_file(status))
-    throw InputError(path.string(), "refusing to overwrite: not a regular file");
-  const char* notScene =
-      "refusing to overwrite: the file is not an Easel scene (no JSON object with a "
-      "\"version\" key)";
-  if (fs::file_size(path, ec) > (16u << 20)) throw InputError(path.string(), notScene);
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  const nlohmann::json old = nlohmann::json::parse(content.str(), nullptr, false);
-  if (old.is_discarded() || !old.is_object() || !old.contains("version"))
-    throw InputError(path.string(), notScene);
-}
 }  // namespace
 
 std::string sceneToJson(const Scene& scene) {
@@ -204,33 +144,7 @@ std::string sceneToJson(const Scene& scene, const std::filesystem::path& baseDir
 }
 
 void saveScene(const Scene& scene, const std::filesystem::path& path) {
-  checkReplaceable(path);
-  const std::string content = text(scene, fs::absolute(path).parent_path(), true);
-  // Beside the target, so that the rename stays within one file system and is atomic.
-  static std::atomic<unsigned> counter{0};
-  fs::path temp = path;
-  temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(path.string(), "cannot write scene (temporary file " + temp.string() +
-                                          " cannot be created)");
-    out << content;
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw InputError(path.string(), "cannot write scene (write failed; disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw InputError(path.string(), "cannot replace scene file: " + ec.message());
-  }
+  replaceJsonFile(path, "scene", [&] { return text(scene, fs::absolute(path).parent_path(), true); });
 }
 
 }  // namespace easel

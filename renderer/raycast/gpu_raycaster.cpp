@@ -72,27 +72,14 @@ GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v) {
   return *volume_;
 }
 
-void GpuRaycaster::uploadTf(const TfLut& lut) {
-  if (tf_ && lut.rgba == tfContents_) return;
-  const int n = int(lut.rgba.size());
-  if (!tf_ || tfContents_.size() != lut.rgba.size())
-    tf_ = gl::Texture::create1D(GL_RGBA32F, n, std::size_t(n) * 16,
-                                "transfer-function table (" + std::to_string(n) + " entries)");
-  glTextureSubImage1D(tf_.id(), 0, 0, n, GL_RGBA, GL_FLOAT, lut.rgba.data());
-  glTextureParameteri(tf_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(tf_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(tf_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl::checkError("uploading the transfer-function table");
-  tfContents_ = lut.rgba;
-}
-
-double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block) {
+double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block) {
   if (vu.grid.dims[0] == 0 || vu.grid.block != block) {
     vu.grid = computeMinMaxGrid(*vu.volume, block);
     vu.occupancy = gl::Texture();
     vu.occupancyContents.clear();
   }
-  std::vector<std::uint8_t> occ = occupancy(vu.grid, lut);
+  std::vector<std::uint8_t> occ =
+      occupancy(vu.grid, [&](double a, double b) { return job.maxOpacity(a, b); });
   std::size_t occupied = 0;
   for (std::uint8_t o : occ) occupied += o;
   const double fraction = double(occupied) / double(std::max<std::size_t>(occ.size(), 1));
@@ -128,12 +115,11 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
                 " is outside 1..16384");
   if (!(s.step > 0.0)) throw Error("render step must be positive");
 
-  ShaderKey key = shaderKeyFor(s);
+  ShaderKey key = shaderKeyFor(job);
   VolumeUpload& vu = upload(vol);
-  uploadTf(job.classificationTable());
   double occupiedFraction = -1.0;
   if (key.emptySpaceSkipping) {
-    occupiedFraction = uploadOccupancy(vu, job.lut, s.skipBlock);
+    occupiedFraction = uploadOccupancy(vu, job, s.skipBlock);
     // Skipping costs every ray a brick test at each brick face, and on SIMD hardware a group of
     // rays only gains where all of them skip: with nearly every brick occupied it loses (CTA
     // crop, 95% occupied: 150 ms with it, 120 ms without). Then the frame uses the variant
@@ -155,9 +141,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   p.camUp = glm::vec4(glm::vec3(b.up * h), 0.0f);
   p.camForward = glm::vec4(glm::vec3(b.forward), 0.0f);
   p.background = glm::vec4(s.background);
-  const int n = int(job.lut.rgba.size());
-  p.tfRange = glm::vec4(float(job.lut.lo), float(job.lut.hi),
-                        float((n - 1) / (job.lut.hi - job.lut.lo)), float(n));
+  tf_.prepare(job, key, p);
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
   const double dt = job.worldStep();
   p.march = glm::vec4(float(dt), float(job.stepInUnits()), float(s.earlyTermination),
@@ -189,7 +173,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counter_.id());
   glBindTextureUnit(0, vu.gpu.texture.id());
-  glBindTextureUnit(1, tf_.id());
+  tf_.bind(key);
   if (key.emptySpaceSkipping) glBindTextureUnit(2, vu.occupancy.id());
   glBindImageTexture(0, colour_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);

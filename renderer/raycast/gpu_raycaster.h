@@ -14,6 +14,7 @@
 #include "renderer/gl/objects.h"
 #include "renderer/raycast/shader_key.h"
 #include "renderer/raycast/skip_grid.h"
+#include "renderer/raycast/tf_upload.h"
 #include "renderer/render_job.h"
 
 namespace easel {
@@ -51,15 +52,13 @@ class GpuRaycaster {
   struct VolumeUpload;
   const gl::Program& program(const ShaderKey& key);
   VolumeUpload& upload(const Volume& volume);
-  void uploadTf(const TfLut& lut);
   // Returns the fraction of occupied bricks; keeps an occupancy texture only if skipping will be
   // used (fraction <= kSkippingPaysBelow) and frees it otherwise.
-  double uploadOccupancy(VolumeUpload& vu, const TfLut& lut, int block);
+  double uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block);
 
   std::map<ShaderKey, gl::Program> programs_;
   std::unique_ptr<VolumeUpload> volume_;
-  gl::Texture tf_;
-  std::vector<glm::vec4> tfContents_;
+  TfUpload tf_;
   gl::Texture colour_, depth_;
   glm::ivec2 outputSize_{0, 0};
   gl::Buffer params_;

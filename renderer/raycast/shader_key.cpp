@@ -1,5 +1,9 @@
 #include "renderer/raycast/shader_key.h"
 
+#include <cctype>
+
+#include "renderer/render_job.h"
+
 namespace easel {
 
 std::map<std::string, std::string> ShaderKey::defines() const {
@@ -9,6 +13,23 @@ std::map<std::string, std::string> ShaderKey::defines() const {
     case Kernel::Trilinear: d["KERNEL_TRILINEAR"] = "1"; break;
     case Kernel::TricubicBSpline: d["KERNEL_TRICUBIC"] = "1"; break;
   }
+  switch (tfSource) {
+    case TfSource::Table1D: d["TF_TABLE_1D"] = "1"; break;
+    case TfSource::Table2D: d["TF_TABLE_2D"] = "1"; break;
+    case TfSource::Analytic:
+      d["TF_ANALYTIC"] = "1";
+      for (int s = 0; s < 8; ++s)
+        if (widgetShapes & (1u << s)) {
+          std::string n = shapeName(WidgetShape(s));
+          for (char& c : n) c = char(std::toupper(static_cast<unsigned char>(c)));
+          d["WIDGET_" + n] = "1";
+        }
+      if (additive) d["TF_COMBINE_ADDITIVE"] = "1";
+      break;
+  }
+  if (classification == Classification::Pre) d["CLASSIFY_PRE"] = "1";
+  if (classification == Classification::PreIntegrated) d["CLASSIFY_PREINTEGRATED"] = "1";
+  if (tfUsesGradient) d["TF_USES_GRADIENT"] = "1";
   if (shading) d["SHADING"] = "1";
   if (emptySpaceSkipping) d["EMPTY_SPACE_SKIPPING"] = "1";
   if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
@@ -17,6 +38,15 @@ std::map<std::string, std::string> ShaderKey::defines() const {
 
 std::string ShaderKey::name() const {
   std::string n = std::string("raycast-") + kernelName(kernel);
+  if (tfSource == TfSource::Table2D) n += "-table2d";
+  if (tfSource == TfSource::Analytic) {
+    n += "-analytic";
+    for (int s = 0; s < 8; ++s)
+      if (widgetShapes & (1u << s)) n += std::string("-") + shapeName(WidgetShape(s));
+    if (additive) n += "-additive";
+  }
+  if (classification != Classification::Post) n += std::string("-") + classificationName(classification);
+  if (tfUsesGradient) n += "-gradient";
   if (shading) n += "-shaded";
   if (emptySpaceSkipping) n += "-skip";
   if (opacityPerSample) n += "-persample";
@@ -24,8 +54,36 @@ std::string ShaderKey::name() const {
 }
 
 ShaderKey shaderKeyFor(const RenderSettings& s) {
-  return {s.kernel, s.shading, s.emptySpaceSkipping,
-          s.opacityCorrection == OpacityCorrection::PerSample};
+  ShaderKey k;
+  k.kernel = s.kernel;
+  k.shading = s.shading;
+  k.emptySpaceSkipping = s.emptySpaceSkipping;
+  k.opacityPerSample = s.opacityCorrection == OpacityCorrection::PerSample;
+  k.classification = s.classification;
+  return k;
+}
+
+ShaderKey shaderKeyFor(const RenderJob& job) {
+  job.checkSupported();
+  const RenderSettings& s = job.settings;
+  ShaderKey k = shaderKeyFor(s);
+  const TransferFunction& tf = job.tf;
+  k.tfUsesGradient = tf.axes() == WidgetAxes::ValueGradient;
+  if (s.tfEvaluation == TfEvaluation::Analytic) {
+    k.tfSource = TfSource::Analytic;
+    k.additive = tf.combineRule() == CombineRule::Additive;
+    for (const Widget& w : tf.widgets())
+      if (w.enabled && w.role == WidgetRole::Visual) k.widgetShapes |= std::uint8_t(1u << int(w.shape));
+    k.opacityPerSample = true;  // there is no table to hold corrected opacities
+  } else {
+    k.tfSource = tf.is2D() ? TfSource::Table2D : TfSource::Table1D;
+  }
+  if (s.classification == Classification::PreIntegrated) {
+    k.opacityPerSample = false;  // the segment table integrates over the step itself
+    // A skipped brick's last sample would start the next segment: see docs/architecture.md.
+    k.emptySpaceSkipping = false;
+  }
+  return k;
 }
 
 }  // namespace easel

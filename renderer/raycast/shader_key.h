@@ -1,6 +1,7 @@
 #pragma once
-// What one raycast frame needs, and nothing more: each bit becomes a #define, and programs are
+// What one raycast frame needs, and nothing more: each field becomes #defines, and programs are
 // compiled and cached per key, so a scene only ever compiles the variants it uses.
+#include <cstdint>
 #include <map>
 #include <string>
 #include <tuple>
@@ -9,21 +10,37 @@
 
 namespace easel {
 
+struct RenderJob;
+
+// Where a sample's colour and opacity come from.
+enum class TfSource { Table1D, Table2D, Analytic };
+
 struct ShaderKey {
   Kernel kernel = Kernel::Trilinear;
   bool shading = false;
   bool emptySpaceSkipping = false;
   bool opacityPerSample = false;
+  TfSource tfSource = TfSource::Table1D;
+  Classification classification = Classification::Post;
+  bool tfUsesGradient = false;  // a 2D function over (value, gradient magnitude)
+  bool additive = false;        // analytic only: the TF's combination rule
+  std::uint8_t widgetShapes = 0;  // analytic only: bit i set when WidgetShape(i) occurs
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
-  friend bool operator<(const ShaderKey& a, const ShaderKey& b) {
-    return std::tie(a.kernel, a.shading, a.emptySpaceSkipping, a.opacityPerSample) <
-           std::tie(b.kernel, b.shading, b.emptySpaceSkipping, b.opacityPerSample);
+  auto tie() const {
+    return std::tie(kernel, shading, emptySpaceSkipping, opacityPerSample, tfSource,
+                    classification, tfUsesGradient, additive, widgetShapes);
   }
-  friend bool operator==(const ShaderKey& a, const ShaderKey& b) = default;
 };
 
+inline bool operator<(const ShaderKey& a, const ShaderKey& b) { return a.tie() < b.tie(); }
+inline bool operator==(const ShaderKey& a, const ShaderKey& b) { return a.tie() == b.tie(); }
+
+// The key for a 1D table frame with these settings (no transfer function needed).
 ShaderKey shaderKeyFor(const RenderSettings& settings);
+// The key for a job: its settings and what its transfer function contains. Throws Error for
+// combinations that do not exist (see RenderJob::checkSupported).
+ShaderKey shaderKeyFor(const RenderJob& job);
 
 }  // namespace easel

@@ -65,13 +65,18 @@ MinMaxGrid computeMinMaxGrid(const Volume& v, int block) {
   return g;
 }
 
-std::vector<std::uint8_t> occupancy(const MinMaxGrid& g, const TfLut& lut) {
+std::vector<std::uint8_t> occupancy(const MinMaxGrid& g,
+                                    const std::function<double(double, double)>& maxOpacity) {
   std::vector<std::uint8_t> occ(g.minValue.size(), 0);
   for (std::size_t b = 0; b < occ.size(); ++b) {
     if (g.minValue[b] > g.maxValue[b]) continue;  // only non-finite voxels: transparent
-    occ[b] = lut.maxOpacity(g.minValue[b], g.maxValue[b]) > 0.0 ? 1 : 0;
+    occ[b] = maxOpacity(g.minValue[b], g.maxValue[b]) > 0.0 ? 1 : 0;
   }
   return occ;
+}
+
+std::vector<std::uint8_t> occupancy(const MinMaxGrid& g, const TfLut& lut) {
+  return occupancy(g, [&](double a, double b) { return lut.maxOpacity(a, b); });
 }
 
 }  // namespace easel

@@ -3,6 +3,7 @@
 // volume and block size), and the per-TF occupancy derived from it.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "data/volume.h"
@@ -22,7 +23,10 @@ struct MinMaxGrid {
 // B-spline reads floor(p)-1 .. floor(p)+2) for any sample inside the brick.
 MinMaxGrid computeMinMaxGrid(const Volume& volume, int block);
 
-// 1 where the TF can give a value in the brick's range any opacity, else 0.
+// 1 where the TF can give a value in the brick's range any opacity, else 0; `maxOpacity(a, b)`
+// bounds the opacity over values [a, b] (RenderJob::maxOpacity).
+std::vector<std::uint8_t> occupancy(const MinMaxGrid& grid,
+                                    const std::function<double(double, double)>& maxOpacity);
 std::vector<std::uint8_t> occupancy(const MinMaxGrid& grid, const TfLut& lut);
 
 }  // namespace easel

@@ -12,6 +12,7 @@
 
 #include "data/error.h"
 #include "tf/opacity_correction.h"
+#include "tf/preintegration.h"
 #include "renderer/reference/ray_box.h"
 #include "renderer/reference/reconstruct.h"
 
@@ -30,7 +31,12 @@ double reconstruct(const Volume& v, Kernel kernel, const glm::dvec3& p) {
 
 struct Prepared {
   TfLut lut;                   // opacity already corrected when the job asks for Table
-  bool perSample;
+  TfLut2D lut2D;               // 2D functions evaluated through a table
+  PreIntegrationTable segments;  // pre-integrated classification
+  bool analytic = false;
+  bool table2D = false;
+  bool perSample = false;      // correct each sample's opacity (else the table is corrected)
+  bool usesGradient = false;   // 2D over gradient magnitude
   glm::dmat4 worldToIndex;
   glm::dmat3 gradientToWorld;  // inverse transpose of the linear part: index gradient -> world
   double dt;
@@ -40,19 +46,75 @@ struct Prepared {
 Prepared prepare(const RenderJob& job) {
   if (!job.volume) throw Error("render job has no volume");
   if (!(job.settings.step > 0.0)) throw Error("render step must be positive");
+  job.checkSupported();
+  const RenderSettings& s = job.settings;
   Prepared p;
   p.worldToIndex = glm::inverse(job.volume->voxelToWorld);
   p.gradientToWorld = glm::transpose(glm::dmat3(p.worldToIndex));
   p.dt = job.worldStep();
   p.stepInUnits = job.stepInUnits();
-  p.perSample = job.opacityPerSample();
-  p.lut = job.classificationTable();
+  p.analytic = s.tfEvaluation == TfEvaluation::Analytic;
+  p.table2D = !p.analytic && job.tf.is2D();
+  p.usesGradient = job.tf.axes() == WidgetAxes::ValueGradient;
+  // Analytic evaluation has no table to hold corrected opacities (as in shader_key.cpp).
+  p.perSample = job.opacityPerSample() || p.analytic;
+  if (p.table2D) p.lut2D = job.classificationTable2D();
+  else if (!p.analytic) p.lut = job.classificationTable();
+  if (s.classification == Classification::PreIntegrated) {
+    p.perSample = false;
+    p.segments = job.preIntegrationTable();
+  }
   return p;
+}
+
+glm::dvec4 classify(const RenderJob& job, const Prepared& prep, double value, double y) {
+  if (prep.analytic) return job.tf.evaluate(value, y);
+  if (prep.table2D) return prep.lut2D.sample(value, y);
+  return prep.lut.sample(value);
+}
+
+glm::dvec3 gradientWorld(const Volume& vol, Kernel kernel, const Prepared& prep,
+                         const glm::dvec3& p) {
+  glm::dvec3 g;
+  for (int axis = 0; axis < 3; ++axis) {
+    glm::dvec3 e(0.0);
+    e[axis] = 1.0;
+    g[axis] = 0.5 * (reconstruct(vol, kernel, p + e) - reconstruct(vol, kernel, p - e));
+  }
+  return prep.gradientToWorld * g;
+}
+
+// Pre-classification (shaders/raycast/preclassify.glsl): the voxels around p classified, then
+// interpolated opacity-weighted. Alpha -1 when a voxel is not finite.
+glm::dvec4 preClassify(const RenderJob& job, const Prepared& prep, const glm::dvec3& p) {
+  const Volume& vol = *job.volume;
+  auto voxel = [&](int i, int j, int k) {
+    const double v = fetchClamped(vol, i, j, k);
+    if (!std::isfinite(v)) return glm::dvec4(0.0, 0.0, 0.0, -1.0);
+    const glm::dvec4 c = classify(job, prep, v, 0.0);
+    return glm::dvec4(glm::dvec3(c) * c.a, c.a);
+  };
+  glm::dvec4 c(0.0);
+  if (job.settings.kernel == Kernel::Nearest) {
+    const glm::dvec3 r = glm::floor(p + 0.5);
+    c = voxel(int(r.x), int(r.y), int(r.z));
+  } else {
+    const glm::dvec3 b = glm::floor(p), f = p - b;
+    for (int n = 0; n < 8; ++n) {
+      const int ox = n & 1, oy = (n >> 1) & 1, oz = (n >> 2) & 1;
+      const glm::dvec4 v = voxel(int(b.x) + ox, int(b.y) + oy, int(b.z) + oz);
+      if (v.a < 0.0) return v;
+      c += v * ((ox ? f.x : 1 - f.x) * (oy ? f.y : 1 - f.y) * (oz ? f.z : 1 - f.z));
+    }
+  }
+  if (c.a < 0.0) return c;
+  return glm::dvec4(c.a > 0.0 ? glm::dvec3(c) / c.a : glm::dvec3(0.0), c.a);
 }
 
 RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
   const Volume& vol = *job.volume;
   const Kernel kernel = job.settings.kernel;
+  const Classification mode = job.settings.classification;
   const glm::dvec3 o(prep.worldToIndex * glm::dvec4(ray.origin, 1.0));
   const glm::dvec3 d(prep.worldToIndex * glm::dvec4(ray.dir, 0.0));
   RayResult r;
@@ -65,25 +127,44 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
   const std::int64_t k1 = std::int64_t(std::floor(span.t1 / prep.dt));
   glm::dvec3 colour(0.0);
   double alpha = 0.0;
+  double front = 0.0;
+  bool haveFront = false;  // pre-integration: a segment ends at each sample after the first
   const ShadingParams& sp = job.shadingParams;
+  const bool needGradient = job.settings.shading || prep.usesGradient;
   for (std::int64_t k = k0; k <= k1; ++k) {
     const double t = double(k) * prep.dt;
     const glm::dvec3 p = o + d * t;
     ++r.samples;
-    const double value = reconstruct(vol, kernel, p);
-    if (!std::isfinite(value)) continue;  // kernel touched a NaN/Inf voxel: transparent
-    const glm::dvec4 c = prep.lut.sample(value);
+    glm::dvec4 c;
+    glm::dvec3 gw(0.0);
+    if (mode == Classification::Pre) {
+      c = preClassify(job, prep, p);
+      if (c.a < 0.0) continue;  // the kernel touched a NaN/Inf voxel: transparent
+      if (job.settings.shading) gw = gradientWorld(vol, kernel, prep, p);
+    } else {
+      const double value = reconstruct(vol, kernel, p);
+      if (!std::isfinite(value)) {  // kernel touched a NaN/Inf voxel: transparent
+        haveFront = false;
+        continue;
+      }
+      if (needGradient) gw = gradientWorld(vol, kernel, prep, p);
+      if (mode == Classification::PreIntegrated) {
+        if (!haveFront) {
+          front = value;
+          haveFront = true;
+          continue;
+        }
+        const glm::dvec4 seg = prep.segments.sample(front, value);
+        front = value;
+        c = glm::dvec4(seg.a > 0.0 ? glm::dvec3(seg) / seg.a : glm::dvec3(0.0), seg.a);
+      } else {
+        c = classify(job, prep, value, prep.usesGradient ? glm::length(gw) : 0.0);
+      }
+    }
     const double a = prep.perSample ? correctedOpacity(c.a, prep.stepInUnits) : c.a;
     if (a <= 0.0) continue;
     glm::dvec3 rgb(c);
     if (job.settings.shading) {
-      glm::dvec3 g;
-      for (int axis = 0; axis < 3; ++axis) {
-        glm::dvec3 e(0.0);
-        e[axis] = 1.0;
-        g[axis] = 0.5 * (reconstruct(vol, kernel, p + e) - reconstruct(vol, kernel, p - e));
-      }
-      const glm::dvec3 gw = prep.gradientToWorld * g;
       const double len = glm::length(gw);
       if (std::isfinite(len) && len > 1e-8) {
         const glm::dvec3 n = -gw / len;

@@ -6,7 +6,7 @@ layout(local_size_x = 64) in;
 
 #include "raycast/params.glsl"
 #include "raycast/reconstruct.glsl"
-#include "raycast/classify.glsl"
+#include "tf/opacity.glsl"
 
 layout(std430, binding = 4) readonly buffer ProbeIn { vec4 inputs[]; };
 layout(std430, binding = 5) writeonly buffer ProbeOut { float outputs[]; };

@@ -1,17 +1,39 @@
 #version 450 core
 // Single-volume raycaster: one invocation per pixel. The image model is documented in
 // renderer/render_job.h and docs/architecture.md; renderer/reference implements it in double.
-// Specialised by the ShaderKey's defines: KERNEL_*, SHADING, EMPTY_SPACE_SKIPPING,
-// OPACITY_PER_SAMPLE.
+// Specialised by the ShaderKey's defines (renderer/raycast/shader_key.h):
+//   KERNEL_*                         reconstruction
+//   TF_TABLE_1D | TF_TABLE_2D | TF_ANALYTIC, WIDGET_*, TF_COMBINE_ADDITIVE   evaluation
+//   TF_USES_GRADIENT                 2D functions over (value, gradient magnitude)
+//   CLASSIFY_PRE | CLASSIFY_PREINTEGRATED   (default: post-classification)
+//   SHADING, EMPTY_SPACE_SKIPPING, OPACITY_PER_SAMPLE
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "raycast/params.glsl"
 #include "common/ray_box.glsl"
 #include "raycast/camera.glsl"
 #include "raycast/reconstruct.glsl"
-#include "raycast/classify.glsl"
+#include "tf/opacity.glsl"
+#if defined(TF_TABLE_1D)
+#include "tf/table1d.glsl"
+#elif defined(TF_TABLE_2D)
+#include "tf/table2d.glsl"
+#elif defined(TF_ANALYTIC)
+#include "tf/widgets.glsl"
+#else
+#error "no transfer-function evaluation defined"
+#endif
+#if defined(SHADING) || defined(TF_USES_GRADIENT)
+#include "raycast/gradient.glsl"
+#endif
 #ifdef SHADING
 #include "raycast/shade.glsl"
+#endif
+#ifdef CLASSIFY_PRE
+#include "raycast/preclassify.glsl"
+#endif
+#ifdef CLASSIFY_PREINTEGRATED
+#include "tf/preintegrated.glsl"
 #endif
 #ifdef EMPTY_SPACE_SKIPPING
 #include "raycast/skip.glsl"
@@ -47,6 +69,11 @@ void main() {
     // ranges covers both.
     float brickEnd = -1.0;
 #endif
+#ifdef CLASSIFY_PREINTEGRATED
+    // A segment ends at each sample; the ray's first sample only starts one.
+    float front = 0.0;
+    bool haveFront = false;
+#endif
     while (k <= kEnd) {
       float t = float(k) * dt;
       vec3 p = o + d * t;
@@ -62,18 +89,52 @@ void main() {
 #endif
       ++samples;
       ++k;
+#ifdef CLASSIFY_PRE
+      vec4 c = preClassify(p);
+      if (c.a < 0.0) continue;  // the kernel touched a NaN/Inf voxel
+#else
       float value = reconstruct(p);
-      if (isnan(value) || isinf(value)) continue;  // kernel touched a NaN/Inf voxel
-      vec4 c = classify(value);
-#ifdef OPACITY_PER_SAMPLE
+      if (isnan(value) || isinf(value)) {  // kernel touched a NaN/Inf voxel: transparent
+#ifdef CLASSIFY_PREINTEGRATED
+        haveFront = false;
+#endif
+        continue;
+      }
+#if defined(SHADING) || defined(TF_USES_GRADIENT)
+      vec3 gw = gradientWorld(p);
+#endif
+#if defined(TF_USES_GRADIENT)
+      float y = length(gw);
+#else
+      float y = 0.0;
+#endif
+#ifdef CLASSIFY_PREINTEGRATED
+      if (!haveFront) {
+        front = value;
+        haveFront = true;
+        continue;
+      }
+      vec4 seg = classifySegment(front, value);
+      front = value;
+      // The table holds premultiplied colour; shading below wants the colour itself.
+      vec4 c = vec4(seg.a > 0.0 ? seg.rgb / seg.a : vec3(0.0), seg.a);
+#else
+      vec4 c = classify(value, y);
+#endif
+#endif
+#if defined(OPACITY_PER_SAMPLE) && !defined(CLASSIFY_PREINTEGRATED)
       float a = correctOpacity(c.a, P.march.y);
 #else
-      float a = c.a;  // the table holds opacities already corrected for this step
+      float a = c.a;  // already for this step: a corrected table or a pre-integrated segment
 #endif
       if (a <= 0.0) continue;
       vec3 rgb = c.rgb;
 #ifdef SHADING
-      rgb = shade(rgb, p, rayDir);
+#ifdef CLASSIFY_PRE
+      rgb = shade(rgb, gradientWorld(p), rayDir);
+#else
+      rgb = shade(rgb, gw, rayDir);
+#endif
 #endif
       colour += (1.0 - alpha) * a * rgb;
       alpha += (1.0 - alpha) * a;

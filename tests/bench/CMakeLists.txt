@@ -10,3 +10,11 @@ add_test(NAME bench_smoke_raycast
           --work-dir ${CMAKE_BINARY_DIR}/bench-smoke)
 set_tests_properties(bench_smoke_raycast PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+add_executable(easel_bench_tf tf_bench.cpp)
+target_link_libraries(easel_bench_tf PRIVATE easel_renderer easel_data easel_tf
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_tf)
+add_test(NAME bench_smoke_tf COMMAND easel_bench_tf --smoke)
+set_tests_properties(bench_smoke_tf PROPERTIES LABELS "bench-smoke" TIMEOUT 300
+  ENVIRONMENT "LP_NUM_THREADS=2")

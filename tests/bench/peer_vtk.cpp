@@ -15,14 +15,20 @@ namespace easel::bench {
 
 namespace {
 
-nlohmann::json specFor(const RenderJob& job, const TransferFunction& tf, const std::string& raw) {
+nlohmann::json specFor(const RenderJob& job, const std::string& raw) {
   const Volume& v = *job.volume;
   nlohmann::json m = nlohmann::json::array();
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m.push_back(v.voxelToWorld[c][r]);  // row-major
   nlohmann::json points = nlohmann::json::array();
-  for (const auto& p : tf.points())
-    points.push_back({p.value, p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a});
+  // The peer gets the table Easel samples, entry by entry, so both interpolate the same
+  // piecewise-linear function (widgets have no VTK equivalent).
+  const TfLut& lut = job.lut;
+  const std::size_t n = lut.rgba.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec4& e = lut.rgba[i];
+    points.push_back({lut.lo + (lut.hi - lut.lo) * double(i) / double(n - 1), e.r, e.g, e.b, e.a});
+  }
   const auto& d = v.dims();
   const Camera& cam = job.camera;
   const ShadingParams& sp = job.shadingParams;
@@ -55,7 +61,7 @@ nlohmann::json specFor(const RenderJob& job, const TransferFunction& tf, const s
 
 }  // namespace
 
-PeerResult runVtkPeer(const RenderJob& job, const TransferFunction& tf,
+PeerResult runVtkPeer(const RenderJob& job,
                       const std::filesystem::path& workDir, const std::string& name, int frames,
                       int warmup) {
   PeerResult r;
@@ -73,7 +79,7 @@ PeerResult runVtkPeer(const RenderJob& job, const TransferFunction& tf,
     std::ofstream f(raw, std::ios::binary);
     f.write(reinterpret_cast<const char*>(job.volume->data()),
             std::streamsize(job.volume->byteSize()));
-    std::ofstream(spec) << specFor(job, tf, raw.string()).dump(1);
+    std::ofstream(spec) << specFor(job, raw.string()).dump(1);
   }
   std::ostringstream cmd;
   cmd << "xvfb-run -a /usr/bin/python3 '"

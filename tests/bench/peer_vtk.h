@@ -19,7 +19,7 @@ struct PeerResult {
 };
 
 // Writes spec + raw voxels under workDir and runs the peer under xvfb-run with Debian's python.
-PeerResult runVtkPeer(const RenderJob& job, const TransferFunction& tf,
+PeerResult runVtkPeer(const RenderJob& job,
                       const std::filesystem::path& workDir, const std::string& name, int frames,
                       int warmup);
 

@@ -153,7 +153,7 @@ int run(int argc, char** argv) {
       double vtkMs = 0.0, vtkRmse = -1.0;
       if (!noPeer) {
         const PeerResult peer =
-            runVtkPeer(job, frame.transferFunction, workDir,
+            runVtkPeer(job, workDir,
                        it->name + (shading ? "-shaded" : ""), frames, std::max(warmup, 1));
         if (!peer.ran) {
           row["vtk_error"] = peer.error;

@@ -18,6 +18,8 @@ struct GoldenCase {
   const char* preset;
   Kernel kernel;
   bool shading;
+  Classification classification = Classification::Post;
+  TfEvaluation evaluation = TfEvaluation::Table;
 };
 
 void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
@@ -30,12 +32,17 @@ TEST_P(PhantomGolden, MatchesGoldenAndReference) {
   VolumeEntry e;
   e.phantom = c.phantom;
   e.phantomOptions.dims = {80, 80, 80};
+  // CT angiography: the vessel preset is meant for contrast-enhanced blood.
+  e.phantomOptions.contrast = std::string(c.preset) == "ct-vessels";
   e.transferFunction = c.preset;
   scene.volumes.push_back(e);
   scene.render.width = scene.render.height = 128;
   scene.render.kernel = c.kernel;
   scene.render.shading = c.shading;
   scene.render.background = {0.1, 0.1, 0.15, 1.0};
+  scene.render.classification = c.classification;
+  scene.render.tfEvaluation = c.evaluation;
+  if (c.classification == Classification::PreIntegrated) scene.render.step = 1.0;
   Frame frame = prepareFrame(scene);
 
   GpuRaycaster gpu;
@@ -56,7 +63,20 @@ INSTANTIATE_TEST_SUITE_P(
         GoldenCase{"torso-bone", "torso", "ct-bone", Kernel::Trilinear, false},
         GoldenCase{"vessels-tricubic", "vessels", "ct-vessels", Kernel::TricubicBSpline, false},
         GoldenCase{"partial-volume-nearest", "partial-volume", "ct-bone", Kernel::Nearest,
-                   false}),
+                   false},
+        // One per remaining preset (each preset above has one already).
+        GoldenCase{"torso-lung", "torso", "ct-lung", Kernel::Trilinear, false},
+        GoldenCase{"torso-skin-shaded", "torso", "ct-skin", Kernel::Trilinear, true},
+        GoldenCase{"torso-vessels", "torso", "ct-vessels", Kernel::Trilinear, true},
+        GoldenCase{"torso-mr-default", "torso", "mr-default", Kernel::Trilinear, false},
+        GoldenCase{"torso-ramp", "torso", "ramp", Kernel::Trilinear, false},
+        // The other classification paths.
+        GoldenCase{"torso-vessels-preintegrated", "torso", "ct-vessels", Kernel::Trilinear,
+                   false, Classification::PreIntegrated},
+        GoldenCase{"torso-soft-tissue-preclassified", "torso", "ct-soft-tissue",
+                   Kernel::Trilinear, false, Classification::Pre},
+        GoldenCase{"vessels-analytic", "vessels", "ct-vessels", Kernel::Trilinear, true,
+                   Classification::Post, TfEvaluation::Analytic}),
     [](const auto& p) {
       std::string n = p.param.name;
       for (char& ch : n)

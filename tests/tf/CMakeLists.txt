@@ -1,1 +1,11 @@
 # tests/tf
+
+# Importers and exporters of ParaView colour maps and Slicer volume properties (tf/import/).
+easel_add_test(NAME easel_tf_import_tests SOURCES import_test.cpp LIBS easel_tf LABELS unit)
+
+# Pre-integrated classification tables for 1D transfer functions (tf/preintegration.h).
+easel_add_test(NAME easel_tf_preintegration_tests SOURCES preintegration_test.cpp LIBS easel_tf LABELS unit)
+
+# Widgets, combination rules, tables, classifiers and labels, Easel TF files, presets and the
+# stability of opacity correction (tf/).
+easel_add_test(NAME easel_tf_tests SOURCES widget_test.cpp combine_test.cpp classifiers_test.cpp tf_file_test.cpp presets_test.cpp opacity_stability_test.cpp LIBS easel_tf LABELS unit)

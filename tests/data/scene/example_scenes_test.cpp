@@ -4,7 +4,8 @@
 #include "data/phantom/phantom.h"
 #include "data/scene/scene.h"
 #include "tests/support/data_root.h"
-#include "tf/transfer_function.h"
+#include "tf/presets.h"
+#include "tf/tf_file.h"
 
 namespace easel {
 namespace {
@@ -31,10 +32,11 @@ TEST(ExampleScenes, TorsoDemoLooksFromTheFront) {
   const Scene s = loadScene(scenes() / "phantom-torso.json", presetNames());
   ASSERT_EQ(s.volumes.size(), 1u);
   EXPECT_EQ(s.volumes[0].phantom, "torso");
-  // Its own chest TF: lungs, soft tissue, contrast blood and bone, each separated by gaps.
+  // Its own chest TF: labelled widgets for lungs, soft tissue, contrast blood and bone.
   EXPECT_EQ(s.volumes[0].transferFunction, "chest");
   ASSERT_TRUE(s.transferFunctions.count("chest"));
-  EXPECT_GE(s.transferFunctions.at("chest").points.size(), 8u);
+  const TransferFunction chest = transferFunctionFromSpec(s.transferFunctions.at("chest"));
+  EXPECT_EQ(chest.labels(), (std::vector<std::string>{"bone", "contrast", "lung", "soft-tissue"}));
   ASSERT_TRUE(s.camera.has_value());
   // Anterior is -y in LPS: the eye sits in front of the patient, head up.
   EXPECT_LT(s.camera->eye.y, s.camera->target.y);
@@ -47,7 +49,8 @@ TEST(ExampleScenes, VesselsUseTheirOwnTransferFunction) {
   const Scene s = loadScene(scenes() / "phantom-vessels.json", presetNames());
   EXPECT_EQ(s.volumes[0].phantom, "vessels");
   ASSERT_TRUE(s.transferFunctions.count(s.volumes[0].transferFunction));
-  EXPECT_FALSE(s.transferFunctions.at(s.volumes[0].transferFunction).points.empty());
+  EXPECT_FALSE(
+      transferFunctionFromSpec(s.transferFunctions.at(s.volumes[0].transferFunction)).widgets().empty());
 }
 
 TEST(ExampleScenes, BonsaiReferencesTheSharedStudy) {

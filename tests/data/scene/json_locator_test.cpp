@@ -1,4 +1,4 @@
-#include "data/scene/json_locator.h"
+#include "data/json/json_locator.h"
 
 #include <string>
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "data/scene/scene.h"
+#include "tf/tf_file.h"
 #include "tests/data/scene/scene_test_util.h"
 
 namespace easel {
@@ -123,9 +124,9 @@ std::vector<BadScene> cases() {
       {"TfBothPresetAndPoints",
        withSection("transfer_functions",
                    "{\n    \"a\": {\"preset\": \"ramp\", \"points\": [[0, 0, 0, 0, 0]]}\n  }"),
-       "/transfer_functions/a", "\"a\"", "has both 'preset' and 'points'"},
+       "/transfer_functions/a", "\"a\"", "give only one of 'widgets', 'points' and 'preset'"},
       {"TfNeither", withSection("transfer_functions", "{\n    \"a\": {}\n  }"),
-       "/transfer_functions/a", "\"a\"", "needs 'preset' or 'points'"},
+       "/transfer_functions/a", "\"a\"", "needs 'widgets', 'points' or 'preset'"},
       {"TfEmptyName", withSection("transfer_functions", "{\n    \"\": {\"preset\": \"ramp\"}\n  }"),
        "/transfer_functions/", "\"\"", "must not be empty"},
       {"TfNoPoints", withSection("transfer_functions", "{\n    \"a\": {\"points\": []}\n  }"),
@@ -228,7 +229,8 @@ TEST_P(SceneErrors, NameFileLinePointerAndProblem) {
   const int line = test::lineOf(c.text, c.lineMarker);
   ASSERT_GT(line, 0) << "marker '" << c.lineMarker << "' not in the text";
   try {
-    parseScene(c.text, "bad.json", kPresets);
+    // Transfer-function documents are read by easel_tf; a scene is only valid once they are.
+    checkTransferFunctions(parseScene(c.text, "bad.json", kPresets));
     FAIL() << "no error for:\n" << c.text;
   } catch (const SceneError& e) {
     const std::string m = e.what();

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "data/scene/scene.h"
+#include "tf/tf_file.h"
 #include "tests/data/scene/scene_test_util.h"
 
 namespace easel {
@@ -72,13 +73,15 @@ TEST(SceneParse, ReadsEveryField) {
   const TransferFunctionSpec& bone = s.transferFunctions.at("bone");
   EXPECT_EQ(bone.name, "bone");
   EXPECT_EQ(bone.preset, "ct-bone");
-  EXPECT_TRUE(bone.points.empty());
   const TransferFunctionSpec& mine = s.transferFunctions.at("mine");
   EXPECT_TRUE(mine.preset.empty());
-  ASSERT_EQ(mine.points.size(), 3u);
-  EXPECT_EQ(mine.points[1].value, 0.0);
-  EXPECT_EQ(mine.points[1].rgba, glm::dvec4(0.5, 0.5, 0.5, 0.1));
-  EXPECT_EQ(mine.opacityUnitDistance, 2.5);
+  EXPECT_NE(mine.where.find(":"), std::string::npos);
+  const TransferFunction tf = transferFunctionFromSpec(mine);
+  ASSERT_EQ(tf.widgets().size(), 1u);
+  ASSERT_EQ(tf.widgets()[0].opacityPoints.size(), 3u);
+  EXPECT_EQ(tf.evaluate(-50.0), glm::dvec4(0.25, 0.25, 0.25, 0.05));
+  EXPECT_EQ(tf.evaluate(0.0), glm::dvec4(1, 1, 1, 0.2));  // a step: the upper side holds at 0
+  EXPECT_EQ(tf.opacityUnitDistance, 2.5);
 
   ASSERT_TRUE(s.camera.has_value());
   EXPECT_EQ(s.camera->eye, glm::dvec3(0, -400, 10));

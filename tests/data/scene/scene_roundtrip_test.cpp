@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "data/scene/scene.h"
+#include "tf/tf_file.h"
 
 namespace easel {
 namespace {
@@ -65,10 +66,8 @@ TEST(SceneRoundTrip, SceneBuiltInCodeSurvives) {
   v.transferFunction = "t";
   v.transform[3] = glm::dvec4(1.5, -2.5, 3.25, 1.0);
   s.volumes.push_back(v);
-  TransferFunctionSpec tf;
-  tf.name = "t";
-  tf.points = {{100.0, {1, 0, 0, 0}}, {450.0, {1, 1, 1, 1}}};
-  s.transferFunctions["t"] = tf;
+  s.transferFunctions["t"] =
+      inlineSpec(TransferFunction({{100.0, {1, 0, 0, 0}}, {450.0, {1, 1, 1, 1}}}, "t"));
   s.render.kernel = Kernel::TricubicBSpline;
   const Scene back = parseScene(sceneToJson(s), "code.json");
   EXPECT_EQ(sceneDifference(s, back), "");
@@ -91,8 +90,8 @@ TEST(SceneDifference, NamesTheFirstDifferenceAndIgnoresProvenance) {
   b.volumes[1].series = "9";
   EXPECT_EQ(sceneDifference(a, b), "volumes[1].series");
   b = a;
-  b.transferFunctions.at("a/b~c").points[1].rgba.g = 0.25;
-  EXPECT_EQ(sceneDifference(a, b), "transfer_functions[a/b~c].points[1]");
+  b.transferFunctions.at("a/b~c").json = R"({"points": [[0, 1, 1, 1, 0.25]]})";
+  EXPECT_EQ(sceneDifference(a, b), "transfer_functions[a/b~c]");
   b = a;
   b.camera->fovYDegrees = 99.0;  // not stored for an orthographic camera
   EXPECT_EQ(sceneDifference(a, b), "");

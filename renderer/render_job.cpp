@@ -1,0 +1,78 @@
+#include "renderer/render_job.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "data/error.h"
+
+namespace easel {
+
+TfLut2D RenderJob::classificationTable2D() const {
+  const int nx = settings.tfTableSize, ny = std::max(2, settings.tfTableSize / 4);
+  const TfLut2D t = tf.bake2D(nx, ny);
+  return opacityPerSample() ? t : t.withCorrectedOpacity(stepInUnits());
+}
+
+double RenderJob::maxOpacity(double a, double b) const {
+  if (settings.tfEvaluation == TfEvaluation::Analytic || tf.is2D()) return tf.maxOpacity(a, b);
+  return lut.maxOpacity(a, b);
+}
+
+PreIntegrationTable RenderJob::preIntegrationTable() const {
+  double lo = lut.lo, hi = lut.hi;
+  if (volume) {
+    const ValueRange r = volume->valueRange();
+    if (std::isfinite(r.min) && std::isfinite(r.max)) {
+      lo = std::min(lo, r.min);
+      hi = std::max(hi, r.max);
+    }
+  }
+  // Resampling the table is exact where it was defined and clamps like it beyond.
+  TfLut wide;
+  wide.lo = lo;
+  wide.hi = hi;
+  const int n = std::max(int(lut.rgba.size()), settings.tfTableSize);
+  wide.rgba.resize(std::size_t(n));
+  for (int i = 0; i < n; ++i)
+    wide.rgba[std::size_t(i)] = glm::vec4(
+        tf.widgets().empty() ? lut.sample(lo + (hi - lo) * i / (n - 1))
+                             : tf.evaluate(lo + (hi - lo) * i / (n - 1)));
+  return buildPreIntegrationTable(wide, settings.preIntegrationSize, worldStep(),
+                                  opacityUnitDistance);
+}
+
+void RenderJob::checkSupported() const {
+  const bool widgets = !tf.widgets().empty();
+  const std::string name = tf.name().empty() ? "the transfer function" : "'" + tf.name() + "'";
+  if (settings.tfEvaluation == TfEvaluation::Analytic && !widgets)
+    throw Error("analytic transfer-function evaluation needs the function's widgets; this job "
+                "has only a table (use tf_evaluation \"table\")");
+  if (tf.axes() == WidgetAxes::TwoChannels)
+    throw Error(name + " is 2D over two channels; two-channel (dual-energy) volumes are not "
+                "supported by this build yet, so it cannot be drawn");
+  if (tf.is2D() && settings.classification == Classification::PreIntegrated)
+    throw Error(name + " is 2D: pre-integration is defined for 1D functions (use "
+                "classification \"post\")");
+  if (tf.is2D() && settings.classification == Classification::Pre)
+    throw Error(name + " is 2D over gradient magnitude, which does not exist at single voxels: "
+                "pre-classification needs a 1D function (use classification \"post\")");
+  if (settings.classification == Classification::Pre &&
+      settings.kernel == Kernel::TricubicBSpline)
+    throw Error("pre-classification interpolates classified voxels trilinearly; it has no "
+                "cubic form (use kernel \"trilinear\" or \"nearest\")");
+  if (settings.classification == Classification::PreIntegrated &&
+      settings.tfEvaluation == TfEvaluation::Analytic)
+    throw Error("pre-integration integrates the baked table; it has no analytic form (use "
+                "tf_evaluation \"table\")");
+  if (lut.rgba.size() < 2 && !tf.is2D())
+    throw Error("render job has no transfer-function table");
+}
+
+void setTransferFunction(RenderJob& job, const TransferFunction& tf) {
+  job.tf = tf;
+  job.opacityUnitDistance = tf.opacityUnitDistance;
+  if (!tf.is2D()) job.lut = tf.bake(job.settings.tfTableSize);
+  else job.lut = TfLut{};
+}
+
+}  // namespace easel
