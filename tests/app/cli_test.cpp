@@ -155,6 +155,30 @@ TEST(Cli, ViewerWindowShowsWhatTheHeadlessRendererDraws) {
   EXPECT_LE(e.maxError, 1.0 / 255.0);
 }
 
+TEST(Cli, TransferFunctionFileAndClassificationOptionsReachTheRenderer) {
+  // A widget TF file with a 2D gradient arch, drawn analytically and through its 2D table.
+  const auto tf = scratch("arch.tf.json");
+  std::ofstream(tf) << R"({"format": "easel-transfer-function", "version": 1, "widgets": [
+    {"shape": "triangle", "axes": "value-gradient", "apex": 700, "half_width": 300,
+     "y": [20, 600], "color": [1, 1, 0.9], "opacity": 0.5, "label": "bone"}]})";
+  CliRun r = easel("render phantom:torso --tf " + tf.string() + " --tf-eval analytic -o " +
+                   scratch("arch.png").string() + " --size 32x32 --explain");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("analytic-triangle-gradient"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("transfer-function widgets"), std::string::npos) << r.output;
+  r = easel("render phantom:torso --tf " + tf.string() + " -o " + scratch("arch2d.png").string() +
+            " --size 32x32 --explain");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("table2d-gradient"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2D transfer-function table"), std::string::npos) << r.output;
+  r = easel("render phantom:torso --preset ct-bone --classification pre-integrated "
+            "--preintegration-size 128 -o " + scratch("pre.png").string() +
+            " --size 32x32 --explain");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("pre-integrated"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pre-integration table (128x128)"), std::string::npos) << r.output;
+}
+
 struct BadInput {
   const char* what;
   std::string args;
@@ -215,7 +239,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"malformed region", "info phantom:torso --region 1,2,3", "x0,y0,z0,x1,y1,z1"},
         BadInput{"region outside", "info phantom:torso --region 0,0,0,129,10,10",
                  "leaves the volume along x"},
-        BadInput{"empty region", "info phantom:torso --region 0,0,5,10,10,5", "empty along z"}),
+        BadInput{"empty region", "info phantom:torso --region 0,0,5,10,10,5", "empty along z"},
+        BadInput{"missing tf file", "render phantom:torso --tf /nonexistent/bone.json -o /tmp/x.png",
+                 "/nonexistent/bone.json"},
+        BadInput{"malformed tf file",
+                 "render phantom:torso --tf " +
+                     writeFile("bad.tf.json", "{\"version\": 1,\n \"widgets\": [{\"shape\": "
+                                              "\"box\", \"values\": [5, 1]}]}") +
+                     " -o /tmp/x.png",
+                 "bad.tf.json:2: /widgets/0: box: lo > hi (inverted)"},
+        BadInput{"tf and preset", "render phantom:torso --tf a.json --preset ct-bone -o /tmp/x.png",
+                 "give one"},
+        BadInput{"bad tf eval", "render phantom:torso --tf-eval exact -o /tmp/x.png", "--tf-eval"},
+        BadInput{"bad classification", "render phantom:torso --classification early -o /tmp/x.png",
+                 "--classification"},
+        BadInput{"preclassified tricubic",
+                 "render phantom:torso --classification pre --kernel tricubic -o /tmp/x.png",
+                 "no cubic form"},
+        BadInput{"table too small", "render phantom:torso --tf-table-size 1 -o /tmp/x.png",
+                 "--tf-table-size 1"}),
     [](const auto& p) {
       std::string n = p.param.what;
       for (char& ch : n)

@@ -151,6 +151,25 @@ std::vector<BadScene> cases() {
            "transfer_functions",
            "{\n    \"a\": {\"preset\": \"ramp\",\n      \"opacity_unit_distance\": 0}\n  }"),
        "/transfer_functions/a/opacity_unit_distance", "opacity_unit", "must be in (0, 10000]"},
+      // widgets inline in a scene: the TF layer names the scene's own lines
+      {"TfWidgetInverted",
+       withSection("transfer_functions",
+                   "{\n    \"a\": {\"widgets\": [\n      {\"shape\": \"trapezoid\",\n"
+                   "       \"values\": [0, 50, 40, 90]}]}\n  }"),
+       "/transfer_functions/a/widgets/0", "{\"shape\"", "control values are inverted (x1 > x2)"},
+      {"TfWidgetUnknownShape",
+       withSection("transfer_functions",
+                   "{\n    \"a\": {\"widgets\": [\n      {\"shape\": \"trapzoid\"}]}\n  }"),
+       "/transfer_functions/a/widgets/0/shape", "trapzoid", "(did you mean 'trapezoid'?)"},
+      {"TfFileWithOtherKeys",
+       withSection("transfer_functions",
+                   "{\n    \"a\": {\"file\": \"x.json\", \"preset\": \"ramp\"}\n  }"),
+       "/transfer_functions/a", "\"a\"", "names a transfer-function file and nothing else"},
+      // render settings of transfer functions
+      {"UnknownClassification", withSection("render", "{\n    \"classification\": \"postt\"\n  }"),
+       "/render/classification", "postt", "unknown classification 'postt' (did you mean 'post'?)"},
+      {"TableSizeTooBig", withSection("render", "{\n    \"tf_table_size\": 100000\n  }"),
+       "/render/tf_table_size", "100000", "must be in [2, 65536]"},
       // camera
       {"UpParallelToView",
        withSection(
