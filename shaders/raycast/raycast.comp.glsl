@@ -14,6 +14,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "raycast/camera.glsl"
 #include "raycast/reconstruct.glsl"
 #include "tf/opacity.glsl"
+#include "tf/bilinear.glsl"
 #if defined(TF_TABLE_1D)
 #include "tf/table1d.glsl"
 #elif defined(TF_TABLE_2D)

@@ -2,6 +2,7 @@
 
 #include "renderer/raycast/shader_key.h"
 #include "renderer/render_job.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
@@ -25,11 +26,7 @@ TEST(ShaderKey, DefinesOnlyWhatTheSettingsUse) {
 }
 
 Widget widget(WidgetShape shape, std::array<double, 4> p, WidgetAxes axes = WidgetAxes::Value) {
-  Widget w;
-  w.shape = shape;
-  w.p = p;
-  w.axes = axes;
-  return w;
+  return test::makeWidget(shape, p, {1, 1, 1}, 1.0, axes);
 }
 
 TEST(ShaderKey, AnalyticKeyCompilesOnlyTheShapesTheFunctionHas) {

@@ -7,22 +7,14 @@
 #include "renderer/reference/reference_raycaster.h"
 #include "tests/raycast/gpu_fixture.h"
 #include "tests/raycast/scenes.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
 
 using TfModes = test::GpuTest;
 
-Widget widget(WidgetShape shape, std::array<double, 4> p, glm::dvec3 colour, double opacity,
-              WidgetAxes axes = WidgetAxes::Value) {
-  Widget w;
-  w.shape = shape;
-  w.p = p;
-  w.colour = colour;
-  w.opacity = opacity;
-  w.axes = axes;
-  return w;
-}
+using test::makeWidget;
 
 // One widget of every 1D shape over the blob's values (ball 60..180, bar 220).
 TransferFunction everyShape(CombineRule rule) {
@@ -30,10 +22,10 @@ TransferFunction everyShape(CombineRule rule) {
   pts.shape = WidgetShape::Points;
   pts.opacityPoints = {{150, 0.0}, {170, 0.1}, {175, 0.1}, {185, 0.0}};
   pts.colourPoints = {{150, {0.2, 0.9, 0.2}}, {185, {0.9, 0.9, 0.2}}};
-  return TransferFunction({widget(WidgetShape::Trapezoid, {50, 70, 90, 110}, {0.3, 0.5, 0.9}, 0.03),
-                           widget(WidgetShape::Gaussian, {130, 8, 0, 0}, {0.9, 0.6, 0.3}, 0.2),
-                           widget(WidgetShape::Box, {100, 104, 0, 0}, {0.9, 0.2, 0.2}, 0.3),
-                           widget(WidgetShape::Ramp, {200, 220, 0, 0}, {1.0, 1.0, 0.9}, 0.7), pts},
+  return TransferFunction({makeWidget(WidgetShape::Trapezoid, {50, 70, 90, 110}, {0.3, 0.5, 0.9}, 0.03),
+                           makeWidget(WidgetShape::Gaussian, {130, 8, 0, 0}, {0.9, 0.6, 0.3}, 0.2),
+                           makeWidget(WidgetShape::Box, {100, 104, 0, 0}, {0.9, 0.2, 0.2}, 0.3),
+                           makeWidget(WidgetShape::Ramp, {200, 220, 0, 0}, {1.0, 1.0, 0.9}, 0.7), pts},
                           rule, "every shape");
 }
 
@@ -89,11 +81,11 @@ TEST_F(TfModes, TableOfEveryShapeMatchesTheReference) {
 TransferFunction gradientTf() {
   // Boundaries (high gradient) of the ball's shell, and the bar's faces by an arch.
   return TransferFunction(
-      {widget(WidgetShape::Ellipse, {120, 12, 60, 8}, {0.9, 0.5, 0.3}, 0.3,
+      {makeWidget(WidgetShape::Ellipse, {120, 12, 60, 8}, {0.9, 0.5, 0.3}, 0.3,
               WidgetAxes::ValueGradient),
-       widget(WidgetShape::Triangle, {220, 60, 5, 150}, {1.0, 1.0, 0.9}, 0.6,
+       makeWidget(WidgetShape::Triangle, {220, 60, 5, 150}, {1.0, 1.0, 0.9}, 0.6,
               WidgetAxes::ValueGradient),
-       widget(WidgetShape::Trapezoid, {50, 60, 80, 90}, {0.3, 0.5, 0.9}, 0.02)},
+       makeWidget(WidgetShape::Trapezoid, {50, 60, 80, 90}, {0.3, 0.5, 0.9}, 0.02)},
       CombineRule::MaxOpacity, "gradient");
 }
 
@@ -138,8 +130,8 @@ TEST_F(TfModes, PreIntegrationMatchesTheReference) {
 TEST(TfModeAccuracy, PreIntegrationBeatsPostClassificationAtACoarseStep) {
   const Volume v = test::blobVolume();
   const TransferFunction sharp(
-      {widget(WidgetShape::Box, {100, 104, 0, 0}, {0.9, 0.2, 0.2}, 0.6),
-       widget(WidgetShape::Box, {200, 203, 0, 0}, {1.0, 1.0, 0.9}, 0.8)},
+      {makeWidget(WidgetShape::Box, {100, 104, 0, 0}, {0.9, 0.2, 0.2}, 0.6),
+       makeWidget(WidgetShape::Box, {200, 203, 0, 0}, {1.0, 1.0, 0.9}, 0.8)},
       CombineRule::MaxOpacity, "thin shells");
   RenderJob fine = jobWith(v, sharp, 40);
   fine.settings.tfEvaluation = TfEvaluation::Analytic;

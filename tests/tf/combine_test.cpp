@@ -12,51 +12,30 @@
 
 #include "data/error.h"
 #include "tf/transfer_function.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
 
 constexpr double kTol = 1e-12;
 
-Widget make(WidgetShape shape, std::array<double, 4> p, glm::dvec3 colour, double opacity,
-            WidgetAxes axes = WidgetAxes::Value) {
-  Widget w;
-  w.shape = shape;
-  w.axes = axes;
-  w.p = p;
-  w.colour = colour;
-  w.opacity = opacity;
-  return w;
-}
+using test::makeWidget;
 Widget box(double lo, double hi, glm::dvec3 colour, double opacity) {
-  return make(WidgetShape::Box, {lo, hi, 0, 0}, colour, opacity);
+  return makeWidget(WidgetShape::Box, {lo, hi, 0, 0}, colour, opacity);
 }
 Widget ramp(double lo, double hi, glm::dvec3 colour, double opacity) {
-  return make(WidgetShape::Ramp, {lo, hi, 0, 0}, colour, opacity);
+  return makeWidget(WidgetShape::Ramp, {lo, hi, 0, 0}, colour, opacity);
 }
 Widget trapezoid(std::array<double, 4> p, glm::dvec3 colour, double opacity) {
-  return make(WidgetShape::Trapezoid, p, colour, opacity);
+  return makeWidget(WidgetShape::Trapezoid, p, colour, opacity);
 }
 Widget gaussian(double c, double sigma, glm::dvec3 colour, double opacity) {
-  return make(WidgetShape::Gaussian, {c, sigma, 0, 0}, colour, opacity);
+  return makeWidget(WidgetShape::Gaussian, {c, sigma, 0, 0}, colour, opacity);
 }
 
 const glm::dvec3 kRed{1, 0, 0}, kGreen{0, 1, 0}, kBlue{0, 0, 1};
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no easel::Error thrown";
-  return "";
-}
-
-#define EXPECT_HAS(message, fragment)                               \
-  EXPECT_NE(std::string(message).find(fragment), std::string::npos) \
-      << "message: " << (message) << "\nexpected to contain: " << (fragment)
+using test::errorOf;
 
 // The i-th of n + 1 evenly spaced values from a to b, with both ends exact (so that rounding
 // never samples outside the interval a bound is asked for).
@@ -303,7 +282,7 @@ TEST(Bake, ValueDomainIsTheUnionOfKeyRangesWithAMargin) {
 
 TEST(Bake, TwoDimensionalFunctionsRefuseToBakeIn1D) {
   const TransferFunction tf(
-      {make(WidgetShape::Ellipse, {100, 20, 50, 10}, kRed, 0.5, WidgetAxes::ValueGradient)},
+      {makeWidget(WidgetShape::Ellipse, {100, 20, 50, 10}, kRed, 0.5, WidgetAxes::ValueGradient)},
       CombineRule::MaxOpacity, "arch");
   EXPECT_TRUE(tf.is2D());
   EXPECT_EQ(tf.axes(), WidgetAxes::ValueGradient);
@@ -314,8 +293,8 @@ TEST(Bake, TwoDimensionalFunctionsRefuseToBakeIn1D) {
 
 TEST(Bake2D, EntriesAreEvaluateOnTheGrid) {
   const TransferFunction tf(
-      {make(WidgetShape::Ellipse, {100, 2, 50, 5}, kRed, 0.5, WidgetAxes::ValueGradient),
-       make(WidgetShape::Triangle, {300, 40, 1, 12}, kBlue, 0.8, WidgetAxes::ValueGradient),
+      {makeWidget(WidgetShape::Ellipse, {100, 2, 50, 5}, kRed, 0.5, WidgetAxes::ValueGradient),
+       makeWidget(WidgetShape::Triangle, {300, 40, 1, 12}, kBlue, 0.8, WidgetAxes::ValueGradient),
        ramp(0, 400, kGreen, 0.05)},
       CombineRule::Additive);
   // y: the ellipse spans [-3, 7] and the arch [1, 12]; gradient magnitudes start at 0.
@@ -347,7 +326,7 @@ TEST(Bake2D, EntriesAreEvaluateOnTheGrid) {
 
 TEST(Bake2D, TwoChannelsYDomainIsNotClampedAtZero) {
   const TransferFunction tf(
-      {make(WidgetShape::Rectangle, {0, 10, -5, 3}, kRed, 0.5, WidgetAxes::TwoChannels)},
+      {makeWidget(WidgetShape::Rectangle, {0, 10, -5, 3}, kRed, 0.5, WidgetAxes::TwoChannels)},
       CombineRule::MaxOpacity);
   EXPECT_EQ(tf.axes(), WidgetAxes::TwoChannels);
   EXPECT_EQ(tf.yDomain(), glm::dvec2(-5.008, 3.008));
@@ -494,9 +473,9 @@ TEST(MaxOpacity, IsNotBelowAPointsWidgetsOpacityByRounding) {
 
 TEST(MaxOpacity, TwoDimensionalBoundCoversEveryY) {
   const TransferFunction tf(
-      {make(WidgetShape::Ellipse, {100, 20, 50, 10}, kRed, 0.5, WidgetAxes::ValueGradient),
-       make(WidgetShape::Triangle, {300, 40, 5, 60}, kBlue, 0.8, WidgetAxes::ValueGradient),
-       make(WidgetShape::Rectangle, {350, 420, 0, 8}, kGreen, 0.3, WidgetAxes::ValueGradient)},
+      {makeWidget(WidgetShape::Ellipse, {100, 20, 50, 10}, kRed, 0.5, WidgetAxes::ValueGradient),
+       makeWidget(WidgetShape::Triangle, {300, 40, 5, 60}, kBlue, 0.8, WidgetAxes::ValueGradient),
+       makeWidget(WidgetShape::Rectangle, {350, 420, 0, 8}, kGreen, 0.3, WidgetAxes::ValueGradient)},
       CombineRule::MaxOpacity);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 500);
@@ -526,9 +505,9 @@ TEST(MaxOpacity, TwoDimensionalBoundCoversEveryY) {
 
 TEST(TransferFunctionConstruction, MixingTwoDimensionalAxesThrows) {
   const Widget a =
-      make(WidgetShape::Ellipse, {0, 0, 1, 1}, kRed, 0.5, WidgetAxes::ValueGradient);
+      makeWidget(WidgetShape::Ellipse, {0, 0, 1, 1}, kRed, 0.5, WidgetAxes::ValueGradient);
   const Widget b =
-      make(WidgetShape::Rectangle, {0, 1, 0, 1}, kRed, 0.5, WidgetAxes::TwoChannels);
+      makeWidget(WidgetShape::Rectangle, {0, 1, 0, 1}, kRed, 0.5, WidgetAxes::TwoChannels);
   const std::string m = errorOf([&] { TransferFunction({a, b}, CombineRule::MaxOpacity, "mix"); });
   EXPECT_HAS(m, "'mix' mixes 2D widgets over value-gradient and over two-channels");
   // Same axes, and 1D widgets beside them, are fine.

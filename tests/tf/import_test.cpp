@@ -17,6 +17,7 @@
 #include "tf/import/slicer_volume_property.h"
 #include "tf/presets.h"
 #include "tf/tf_file.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
@@ -24,21 +25,7 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-// The message of the easel::Error `f` throws ("" and a failure when it throws none).
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no easel::Error thrown";
-  return "";
-}
-
-#define EXPECT_HAS(message, fragment)                               \
-  EXPECT_NE(std::string(message).find(fragment), std::string::npos) \
-      << "message: " << (message) << "\nexpected to contain: " << (fragment)
+using test::errorOf;
 
 void expectColour(const glm::dvec4& got, const glm::dvec3& want, double tol, const char* where) {
   EXPECT_NEAR(got.r, want.r, tol) << where;

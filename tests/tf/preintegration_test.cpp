@@ -14,6 +14,7 @@
 #include "data/error.h"
 #include "tf/opacity_correction.h"
 #include "tf/preintegration.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
@@ -21,20 +22,7 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no easel::Error thrown";
-  return "";
-}
-
-#define EXPECT_HAS(message, fragment) \
-  EXPECT_NE(std::string(message).find(fragment), std::string::npos) \
-      << "message: " << (message) << "\nexpected to contain: " << (fragment)
+using test::errorOf;
 
 // A table of m entries over [lo, hi] from f(value) -> rgba (rgb not premultiplied).
 template <class F>

@@ -17,6 +17,7 @@
 #include "data/json/json_error.h"
 #include "tests/data/scene/scene_test_util.h"
 #include "tf/tf_file.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
@@ -26,20 +27,7 @@ namespace fs = std::filesystem;
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no easel::Error thrown";
-  return "";
-}
-
-#define EXPECT_HAS(message, fragment)                               \
-  EXPECT_NE(std::string(message).find(fragment), std::string::npos) \
-      << "message: " << (message) << "\nexpected to contain: " << (fragment)
+using test::errorOf;
 
 // A fresh directory under the system's temporary one, removed with its contents at the end.
 class TempDir {

@@ -11,6 +11,7 @@
 
 #include "data/error.h"
 #include "tf/widget.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
@@ -52,21 +53,7 @@ Widget triangle(double x, double halfWidth, double y0, double y1) {
   return make(WidgetShape::Triangle, {x, halfWidth, y0, y1}, WidgetAxes::ValueGradient);
 }
 
-// The message of the easel::Error `f` throws ("" and a failure when it throws none).
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no easel::Error thrown";
-  return "";
-}
-
-#define EXPECT_HAS(message, fragment)                               \
-  EXPECT_NE(std::string(message).find(fragment), std::string::npos) \
-      << "message: " << (message) << "\nexpected to contain: " << (fragment)
+using test::errorOf;
 
 // ---------------------------------------------------------------------------------------------
 // 1D primitives
