@@ -11,5 +11,6 @@ namespace easel::app {
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addInfoCommand(CLI::App& app, int& exitCode);
 void addViewCommand(CLI::App& app, int& exitCode);
+void addQualityCommand(CLI::App& app, int& exitCode);
 
 }  // namespace easel::app

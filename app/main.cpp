@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   easel::app::addRenderCommand(app, exitCode);
   easel::app::addInfoCommand(app, exitCode);
   easel::app::addViewCommand(app, exitCode);
+  easel::app::addQualityCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -22,6 +22,7 @@ struct GpuRaycaster::VolumeUpload {
   const Volume* volume = nullptr;
   const void* bytes = nullptr;
   std::size_t byteSize = 0;
+  std::uint64_t revision = 0;
   VolumeTexture gpu;
   // Empty-space skipping: the min/max grid for one block size, its occupancy for one TF.
   MinMaxGrid grid;
@@ -59,14 +60,16 @@ const gl::Program& GpuRaycaster::program(const ShaderKey& key) {
 }
 
 GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v) {
+  // The revision catches voxels edited in place (same buffer, same size).
   if (volume_ && volume_->volume == &v && volume_->bytes == v.data() &&
-      volume_->byteSize == v.byteSize())
+      volume_->byteSize == v.byteSize() && volume_->revision == v.revision())
     return *volume_;
   volume_.reset();  // free the old texture before allocating the new one (GPU budget)
   auto vu = std::make_unique<VolumeUpload>();
   vu->volume = &v;
   vu->bytes = v.data();
   vu->byteSize = v.byteSize();
+  vu->revision = v.revision();
   vu->gpu = uploadVolumeTexture(v);
   volume_ = std::move(vu);
   return *volume_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "tf/preintegration.h"
@@ -97,11 +98,15 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams
   p.tfRangeY = glm::vec4(0.0f);
   p.tfInfo = glm::ivec4(0);
   auto setX = [&](double lo, double hi, int n) {
-    p.tfRange = glm::vec4(float(lo), float(hi), float((n - 1) / (hi - lo)), float(n));
+    // Padded table ends may pass FLT_MAX for float data at its limits; the scale stays exact.
+    const double m = std::numeric_limits<float>::max();
+    p.tfRange = glm::vec4(float(std::clamp(lo, -m, m)), float(std::clamp(hi, -m, m)),
+                          float((n - 1) / (hi - lo)), float(n));
   };
   switch (key.tfSource) {
     case TfSource::Table1D:
-      table1D(job.classificationTable());
+      // A pre-integrated frame reads only its segment table.
+      if (key.classification != Classification::PreIntegrated) table1D(job.classificationTable());
       setX(job.lut.lo, job.lut.hi, int(job.lut.rgba.size()));
       break;
     case TfSource::Table2D: {
@@ -118,7 +123,8 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams
       p.tfInfo.x = int(widgetContents_.size() / 3);  // a lone placeholder record counts 0
       break;
   }
-  if (key.tfSource != TfSource::Table1D) table1D_ = gl::Texture(), table1DContents_.clear();
+  if (key.tfSource != TfSource::Table1D || key.classification == Classification::PreIntegrated)
+    table1D_ = gl::Texture(), table1DContents_.clear();
   if (key.tfSource != TfSource::Table2D) table2D_ = gl::Texture(), table2DContents_.clear();
   if (key.tfSource != TfSource::Analytic) {
     widgets_ = gl::Buffer();

@@ -22,8 +22,13 @@ double sampleNearest(const Volume& v, const glm::dvec3& p) {
 // centre both taps of an axis are the same voxel, so the value is held. All 8 taps are summed even
 // at zero weight, so that a non-finite neighbour makes the sample non-finite as on the GPU.
 double sampleTrilinear(const Volume& v, const glm::dvec3& p) {
-  const glm::dvec3 b = glm::floor(p);
-  const glm::dvec3 f = p - b;
+  // Clamped to the outer voxel centres first, as GL's CLAMP_TO_EDGE clamps the coordinate: in
+  // the outer half voxel the taps are then voxels 0 and 1 with weights 1 and 0, so a non-finite
+  // voxel 1 touches the sample on both renderers (the value is the same for finite data).
+  const auto& d = v.dims();
+  const glm::dvec3 q = glm::clamp(p, glm::dvec3(0.0), glm::dvec3(d[0] - 1, d[1] - 1, d[2] - 1));
+  const glm::dvec3 b = glm::floor(q);
+  const glm::dvec3 f = q - b;
   const int i = int(b.x), j = int(b.y), k = int(b.z);
   double acc = 0.0;
   for (int dz = 0; dz < 2; ++dz)

@@ -169,8 +169,9 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
       if (std::isfinite(len) && len > 1e-8) {
         const glm::dvec3 n = -gw / len;
         const double ndotl = std::abs(glm::dot(n, -ray.dir));  // headlight: L = H = -dir
-        rgb = rgb * (sp.ambient + sp.diffuse * ndotl) +
-              glm::dvec3(sp.specular * std::pow(ndotl, sp.shininess));
+        rgb = glm::min(rgb * (sp.ambient + sp.diffuse * ndotl) +
+                           glm::dvec3(sp.specular * std::pow(ndotl, sp.shininess)),
+                       glm::dvec3(1.0));  // highlights clamped, as in shade.glsl
       }
     }
     colour += (1.0 - alpha) * a * rgb;

@@ -26,5 +26,6 @@ vec4 preClassify(vec3 p) {
   }
 #endif
   if (c.a < 0.0) return c;
-  return vec4(c.a > 0.0 ? c.rgb / c.a : vec3(0.0), c.a);
+  // Float weights may sum to 1 + 1 ulp: keep the opacity a probability.
+  return vec4(c.a > 0.0 ? c.rgb / c.a : vec3(0.0), min(c.a, 1.0));
 }

@@ -61,8 +61,17 @@ void main() {
   float depth = 1.0 / 0.0;
   uint samples = 0u;
   if (span.y >= span.x) {
-    int k = int(ceil(span.x / dt));
-    int kEnd = int(floor(span.y / dt));
+    // Samples at t = (k0 + i) * dt. The lattice index k0 is a float: an int would overflow past
+    // 2^31 steps (a camera 1e5 mm away at a 1e-5 mm step). Below 2^24 it is exact and t is
+    // formed as before; beyond, positions are taken relative to the ray's first sample, so the
+    // steps along the ray stay exact although t0 itself carries float rounding.
+    float k0 = ceil(span.x / dt);
+    bool exactLattice = floor(span.y / dt) < 16777216.0;
+    float t0 = k0 * dt;
+    vec3 p0 = o + d * t0;
+    int count = exactLattice ? int(floor(span.y / dt) - k0) : int(floor((span.y - t0) / dt));
+    int k = 0;
+    int kEnd = count;
 #ifdef EMPTY_SPACE_SKIPPING
     // The brick is looked up only when the ray passes the current brick's exit, so samples
     // inside an occupied brick pay one comparison. Float error near a face at worst looks a
@@ -76,14 +85,14 @@ void main() {
     bool haveFront = false;
 #endif
     while (k <= kEnd) {
-      float t = float(k) * dt;
-      vec3 p = o + d * t;
+      float t = exactLattice ? (k0 + float(k)) * dt : t0 + float(k) * dt;
+      vec3 p = exactLattice ? o + d * t : p0 + d * (float(k) * dt);
 #ifdef EMPTY_SPACE_SKIPPING
       if (t >= brickEnd) {
         ivec3 b = brickOf(p);
         brickEnd = brickExit(b, o, d);
         if (!brickOccupied(b)) {
-          k = max(k + 1, int(ceil(brickEnd / dt)));
+          k = max(k + 1, int(ceil(brickEnd / dt) - k0));
           continue;
         }
       }

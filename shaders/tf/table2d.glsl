@@ -4,6 +4,7 @@
 layout(binding = 1) uniform sampler2D tfTex2D;  // RGBA32F, nx by ny
 
 vec4 classify(float value, float y) {
-  vec2 f = vec2((value - P.tfRange.x) * P.tfRange.z, (y - P.tfRangeY.x) * P.tfRangeY.z);
+  vec2 f = vec2(value * P.tfRange.z - P.tfRange.x * P.tfRange.z,  // no overflow (table1d.glsl)
+                y * P.tfRangeY.z - P.tfRangeY.x * P.tfRangeY.z);
   return bilinearFetch(tfTex2D, f, vec2(P.tfInfo.yz));
 }

@@ -10,10 +10,13 @@ layout(std430, binding = 4) readonly buffer TfWidgets { TfWidget widgets[]; };
 // Points widgets' points: opacity points (value, opacity, 0, 0), then colour points (value, rgb).
 layout(std430, binding = 5) readonly buffer TfPoints { vec4 points[]; };
 
+// Fractions are formed from halves: b - a overflows for spans beyond FLT_MAX, b/2 - a/2 cannot.
+float fraction(float x, float a, float b) { return (0.5 * x - 0.5 * a) / (0.5 * b - 0.5 * a); }
+
 float rise(float x, float a, float b) {
   if (x < a) return 0.0;
   if (x >= b) return 1.0;
-  return (x - a) / (b - a);
+  return fraction(x, a, b);
 }
 
 #ifdef WIDGET_POINTS
@@ -27,8 +30,7 @@ vec4 piecewise(int first, int count, float x) {
     vec4 b = points[i];
     if (x < b.x) {
       vec4 a = points[i - 1];
-      float span = b.x - a.x;
-      return span > 0.0 ? mix(a, b, (x - a.x) / span) : b;
+      return b.x > a.x ? mix(a, b, fraction(x, a.x, b.x)) : b;
     }
   }
   return points[last];

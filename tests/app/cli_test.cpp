@@ -2,6 +2,11 @@
 // ends with a non-zero exit and a message that names the input and the problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <regex>
+#include <set>
+#include <sstream>
+
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -177,6 +182,75 @@ TEST(Cli, TransferFunctionFileAndClassificationOptionsReachTheRenderer) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("pre-integrated"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("pre-integration table (128x128)"), std::string::npos) << r.output;
+}
+
+// The labels of the live GPU allocations --explain lists, without their size details.
+std::set<std::string> allocations(const std::string& explain) {
+  std::set<std::string> labels;
+  std::istringstream in(explain.substr(explain.find("GPU allocations (live):")));
+  static const std::regex row(R"(^\s*\d+ bytes\s+\S+\s+(.*)$)"), detail(R"( \(| \d)");
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_match(line, m, row)) {
+      const std::string label = m[1];
+      std::smatch d;
+      labels.insert(std::regex_search(label, d, detail) ? label.substr(0, std::size_t(d.position(0)))
+                                                        : label);
+    }
+  return labels;
+}
+
+// Only what the scene requires: a plain single-volume frame compiles one variant and holds
+// exactly the volume, its skipping grid, the TF table, the output images and the parameters;
+// each TF feature swaps in exactly its own objects.
+TEST(Cli, EachFrameAllocatesOnlyWhatItsSceneNeeds) {
+  const std::string base = "render phantom:torso --size 24x24 --explain -o ";
+  const CliRun plain = easel(base + scratch("plain.png").string());
+  ASSERT_EQ(plain.exitCode, 0) << plain.output;
+  const std::string variants = plain.output.substr(plain.output.find("variants compiled:"));
+  EXPECT_EQ(std::count(variants.begin(), variants.begin() + variants.find("GPU allocations"), '\n'),
+            2) << plain.output;  // the heading and one variant
+  const std::set<std::string> common = {"raycast parameters", "raycast sample counter",
+                                        "volume voxels", "raycast colour image",
+                                        "raycast depth image"};
+  auto with = [&](std::set<std::string> extra) {
+    extra.insert(common.begin(), common.end());
+    return extra;
+  };
+  EXPECT_EQ(allocations(plain.output),
+            with({"empty-space skipping occupancy", "transfer-function table"}))
+      << plain.output;
+  const CliRun analytic = easel(base + scratch("analytic.png").string() + " --tf-eval analytic");
+  ASSERT_EQ(analytic.exitCode, 0) << analytic.output;
+  EXPECT_EQ(allocations(analytic.output),
+            with({"empty-space skipping occupancy", "transfer-function widgets",
+                  "transfer-function widget points"}))
+      << analytic.output;
+  const CliRun pre = easel(base + scratch("preint.png").string() + " --classification pre-integrated");
+  ASSERT_EQ(pre.exitCode, 0) << pre.output;
+  EXPECT_EQ(allocations(pre.output), with({"pre-integration table"})) << pre.output;
+}
+
+TEST(Cli, QualityWritesTheLadderCsv) {
+  const auto out = scratch("ladder.csv");
+  std::filesystem::remove(out);
+  const CliRun r = easel("quality phantom:partial-volume --size 16x16 --quick --frames 1 -o " +
+                         out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("# device: ", 0), 0u) << line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "knob,setting,ms,rmse,max_error,fraction_over_1_255,pareto,variant");
+  int rows = 0, front = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    front += line.find(",1,raycast-") != std::string::npos;
+  }
+  EXPECT_GE(rows, 10);
+  EXPECT_GE(front, 1);
 }
 
 struct BadInput {

@@ -2,6 +2,8 @@
 // opacity correction, transparency, non-finite voxels, depth, shading of a known gradient.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -130,10 +132,11 @@ TEST(ReferenceRaycaster, HeadlightShadingOfARampFollowsBlinnPhong) {
   const RayResult shaded = traceReferenceRay(job, cameraRay(job.camera, 3, 3, 8, 8));
   const RayResult unshaded = traceReferenceRay(flat, cameraRay(flat.camera, 3, 3, 8, 8));
   const ShadingParams& sp = job.shadingParams;
-  // |n.l| = 1 everywhere: every sample's colour is c * (ka + kd) + ks.
+  // |n.l| = 1 everywhere: every sample's colour is c * (ka + kd) + ks, clamped to 1.
   const double a = unshaded.rgba.a;
   EXPECT_NEAR(shaded.rgba.a, a, 1e-12);
-  EXPECT_NEAR(shaded.rgba.r, a * (1.0 * (sp.ambient + sp.diffuse) + sp.specular), 1e-9);
+  EXPECT_NEAR(shaded.rgba.r, a * std::min(1.0, 1.0 * (sp.ambient + sp.diffuse) + sp.specular),
+              1e-9);
   EXPECT_NEAR(shaded.rgba.b, a * (0.25 * (sp.ambient + sp.diffuse) + sp.specular), 1e-9);
 }
 
