@@ -6,16 +6,12 @@
 #include <sstream>
 
 #include "data/error.h"
+#include "data/statistics.h"
 #include "renderer/reference/reference_raycaster.h"
 
 namespace easel {
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 std::string number(double v) {
   char b[32];
@@ -69,6 +65,20 @@ std::vector<Setting> settings(const RenderJob& base, bool quick) {
 
 }  // namespace
 
+TimedFrame timeFrames(GpuRaycaster& gpu, const RenderJob& job, int frames) {
+  RaycastStats stats;
+  gpu.render(job, &stats);  // warm-up: compile, upload
+  std::vector<double> ms;
+  TimedFrame t;
+  for (int i = 0; i < frames; ++i) {
+    t.image = gpu.render(job, &stats);
+    ms.push_back(stats.dispatchMilliseconds);
+  }
+  t.milliseconds = median(ms);
+  t.variant = stats.key.name();
+  return t;
+}
+
 Image resampleBilinear(const Image& in, int w, int h) {
   if (in.width == w && in.height == h) return in;
   Image out(w, h);
@@ -102,20 +112,14 @@ std::vector<QualityRow> runQualityLadder(GpuRaycaster& gpu, const RenderJob& bas
     if (progress) progress(s.knob + " " + s.name);
     RenderJob job = base;
     s.apply(job);
-    RaycastStats stats;
-    gpu.render(job, &stats);  // warm-up: compile, upload
-    std::vector<double> ms;
-    Image image;
-    for (int i = 0; i < o.frames; ++i) {
-      image = gpu.render(job, &stats);
-      ms.push_back(stats.dispatchMilliseconds);
-    }
+    const TimedFrame t = timeFrames(gpu, job, o.frames);
     QualityRow row;
     row.knob = s.knob;
     row.setting = s.name;
-    row.milliseconds = median(ms);
-    row.variant = stats.key.name();
-    row.error = compareImages(resampleBilinear(image, reference.width, reference.height), reference);
+    row.milliseconds = t.milliseconds;
+    row.variant = t.variant;
+    row.error =
+        compareImages(resampleBilinear(t.image, reference.width, reference.height), reference);
     rows.push_back(row);
   }
   markParetoFront(rows);

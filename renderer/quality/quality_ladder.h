@@ -34,6 +34,15 @@ std::vector<QualityRow> runQualityLadder(GpuRaycaster& gpu, const RenderJob& bas
                                          const QualityOptions& options,
                                          const std::function<void(const std::string&)>& progress = {});
 
+// One setting timed: a warm-up frame (compile, upload), then the median GPU dispatch time of
+// `frames` frames, the last image and the variant that ran.
+struct TimedFrame {
+  Image image;
+  double milliseconds = 0.0;
+  std::string variant;
+};
+TimedFrame timeFrames(GpuRaycaster& gpu, const RenderJob& job, int frames);
+
 // Marks the rows no other row beats in both time and RMSE (ties in both keep both).
 void markParetoFront(std::vector<QualityRow>& rows);
 

@@ -18,6 +18,7 @@
 
 #include "data/error.h"
 #include "data/phantom/phantom.h"
+#include "data/statistics.h"
 #include "renderer/frame_setup.h"
 #include "renderer/gl/context.h"
 #include "renderer/raycast/gpu_raycaster.h"
@@ -42,11 +43,6 @@ const std::vector<Case>& allCases() {
       {"phantom", "", "torso", "ct-soft-tissue"},
   };
   return cases;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 }  // namespace

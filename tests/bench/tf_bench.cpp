@@ -22,6 +22,7 @@
 
 #include "renderer/frame_setup.h"
 #include "renderer/gl/context.h"
+#include "renderer/quality/quality_ladder.h"
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
 #include "tf/preintegration.h"
@@ -34,11 +35,6 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 // Sharp features a table must resolve: a 10 HU box (a contrast rim) and a narrow Gaussian.
 TransferFunction sharpTf() {
   Widget soft;
@@ -80,26 +76,6 @@ nlohmann::json functionError(const TransferFunction& tf, const TfLut& lut) {
           {"max_weighted_colour_error", maxC}};
 }
 
-struct Timed {
-  Image image;
-  double ms = 0.0;
-  std::string variant;
-};
-
-Timed timeGpu(GpuRaycaster& gpu, const RenderJob& job, int frames) {
-  RaycastStats stats;
-  Timed t;
-  gpu.render(job, &stats);  // warm-up: compiles the variant, uploads tables
-  std::vector<double> ms;
-  for (int i = 0; i < frames; ++i) {
-    t.image = gpu.render(job, &stats);
-    ms.push_back(stats.dispatchMilliseconds);
-  }
-  t.ms = median(ms);
-  t.variant = stats.key.name();
-  return t;
-}
-
 }  // namespace
 
 int run(int argc, char** argv) {
@@ -138,20 +114,20 @@ int run(int argc, char** argv) {
     job.settings.tfEvaluation = TfEvaluation::Analytic;
     setTransferFunction(job, tf);
     const Image truth = renderReference(job);
-    const Timed analytic = timeGpu(gpu, job, frames);
-    auto report = [&](const std::string& eval, int entries, const Timed& t,
+    const TimedFrame analytic = timeFrames(gpu, job, frames);
+    auto report = [&](const std::string& eval, int entries, const TimedFrame& t,
                       const nlohmann::json& fnErr) {
       const ImageError err = compareImages(t.image, truth);
       nlohmann::json row = {{"bench", "lut"}, {"tf", name}, {"evaluation", eval},
                             {"entries", entries}, {"size", size}, {"step_voxels", 0.5},
                             {"image_rmse", err.rmse}, {"image_max_error", err.maxError},
                             {"image_fraction_over_1_255", err.fractionOver1of255},
-                            {"gpu_median_ms", t.ms}, {"variant", t.variant}, {"device", device}};
+                            {"gpu_median_ms", t.milliseconds}, {"variant", t.variant}, {"device", device}};
       row.update(fnErr);
       std::printf("%s\n", row.dump().c_str());
       std::fprintf(stderr, "%-15s %-9s %12.2e %12.2e %10.2e %10.2f\n", name.c_str(),
                    (eval + (entries ? std::to_string(entries) : "")).c_str(),
-                   fnErr.value("max_opacity_error", 0.0), err.rmse, err.maxError, t.ms);
+                   fnErr.value("max_opacity_error", 0.0), err.rmse, err.maxError, t.milliseconds);
     };
     report("analytic", 0, analytic, nlohmann::json::object());
     for (int n : {256, 1024, 4096}) {
@@ -159,7 +135,7 @@ int run(int argc, char** argv) {
       lutJob.settings.tfEvaluation = TfEvaluation::Table;
       lutJob.settings.tfTableSize = n;
       setTransferFunction(lutJob, tf);
-      report("table", n, timeGpu(gpu, lutJob, frames), functionError(tf, lutJob.lut));
+      report("table", n, timeFrames(gpu, lutJob, frames), functionError(tf, lutJob.lut));
     }
   }
 
@@ -191,16 +167,16 @@ int run(int argc, char** argv) {
         row["table_build_ms"] = msSince(t0);
         row["table_entries"] = job.settings.preIntegrationSize;
       }
-      const Timed t = timeGpu(gpu, job, frames);
+      const TimedFrame t = timeFrames(gpu, job, frames);
       const ImageError err = compareImages(t.image, truth);
       row["image_rmse"] = err.rmse;
       row["image_max_error"] = err.maxError;
       row["image_fraction_over_1_255"] = err.fractionOver1of255;
-      row["gpu_median_ms"] = t.ms;
+      row["gpu_median_ms"] = t.milliseconds;
       row["variant"] = t.variant;
       std::printf("%s\n", row.dump().c_str());
       std::fprintf(stderr, "%-15s %-15s %6.2f %12.2e %10.2e %10.2f\n", "sharp",
-                   classificationName(mode), step, err.rmse, err.maxError, t.ms);
+                   classificationName(mode), step, err.rmse, err.maxError, t.milliseconds);
     }
   }
   std::fflush(stdout);

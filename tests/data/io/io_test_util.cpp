@@ -8,6 +8,9 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+
+#include "data/error.h"
+#include "data/io/load_volume.h"
 #include <unistd.h>
 #include <zlib.h>
 
@@ -36,6 +39,18 @@ void writeBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), std::streamsize(bytes.size()));
   if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+void expectLoadRefused(const TempDir& dir, const std::string& name, const std::string& text,
+                       const std::string& part) {
+  writeBytes(dir / name, text);
+  try {
+    loadVolume(dir / name);
+    ADD_FAILURE() << name << " accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), (dir / name).string());
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
 }
 
 std::string readBytes(const fs::path& path) {

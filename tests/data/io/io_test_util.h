@@ -28,6 +28,10 @@ class TempDir {
 };
 
 void writeBytes(const std::filesystem::path& path, const std::string& bytes);
+// Writes `text` to dir/name and expects loadVolume to refuse it with an InputError naming that
+// path and containing `part`.
+void expectLoadRefused(const TempDir& dir, const std::string& name, const std::string& text,
+                       const std::string& part);
 std::string readBytes(const std::filesystem::path& path);
 void truncateFile(const std::filesystem::path& path, std::uintmax_t size);
 std::string gzipBytes(const std::string& raw);  // gzip container (NIfTI .gz, NRRD gzip)

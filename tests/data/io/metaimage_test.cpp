@@ -89,16 +89,8 @@ TEST(IoMetaImage, MismatchedAnatomicalOrientationIsReported) {
 
 TEST(IoMetaImage, Refusals) {
   TempDir dir;
-  auto expectRefused = [&](const std::string& name, const std::string& text, const std::string& part) {
-    writeBytes(dir / name, text);
-    try {
-      loadVolume(dir / name);
-      ADD_FAILURE() << name << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.path(), (dir / name).string());
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-  };
+  auto expectRefused = [&](const std::string& name, const std::string& text,
+                           const std::string& part) { expectLoadRefused(dir, name, text, part); };
   std::string zero = header("LOCAL", false);
   zero.replace(zero.find("0.5 0.75 1.25"), 13, "0 0.75 1.25");
   expectRefused("zero.mha", zero + coded(), "spacing must be positive");

@@ -157,16 +157,8 @@ TEST(IoNrrd, BigEndianShorts) {
 TEST(IoNrrd, RefusesWhatVtkWouldMisread) {
   TempDir dir;
   const std::array<int, 3> d{12, 5, 6};
-  auto expectRefused = [&](const std::string& name, const std::string& text, const std::string& part) {
-    writeBytes(dir / name, text);
-    try {
-      loadVolume(dir / name);
-      ADD_FAILURE() << name << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.path(), (dir / name).string());
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-  };
+  auto expectRefused = [&](const std::string& name, const std::string& text,
+                           const std::string& part) { expectLoadRefused(dir, name, text, part); };
   expectRefused("ascii.nrrd", header(d, "LPS", "ascii") + "0 1 2 3\n", "ascii");
   expectRefused("time.nrrd", header(d, "left-posterior-superior-time", "raw") + codedShorts(d), "time");
   expectRefused("zero.nrrd",
