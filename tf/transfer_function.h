@@ -85,6 +85,8 @@ class TransferFunction {
 
   double opacityUnitDistance = 1.0;  // mm
 
+  friend bool operator==(const TransferFunction&, const TransferFunction&) = default;
+
  private:
   std::vector<Widget> widgets_;
   CombineRule rule_ = CombineRule::MaxOpacity;

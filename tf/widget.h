@@ -39,10 +39,12 @@ enum class WidgetRole { Visual, Classifier };
 struct OpacityPoint {
   double value;
   double opacity;  // [0, 1]
+  friend bool operator==(const OpacityPoint&, const OpacityPoint&) = default;
 };
 struct ColourPoint {
   double value;
   glm::dvec3 rgb;  // [0, 1]
+  friend bool operator==(const ColourPoint&, const ColourPoint&) = default;
 };
 
 struct Widget {
@@ -78,6 +80,8 @@ struct Widget {
   // infinite parameter, inverted control values, a zero width, opacity or colour outside [0, 1],
   // a 1D shape with 2D axes or the reverse.
   void validate(const std::string& where) const;
+
+  friend bool operator==(const Widget&, const Widget&) = default;
 };
 
 const char* shapeName(WidgetShape s);          // "trapezoid", "gaussian", ...

@@ -15,6 +15,7 @@ struct alignas(16) RaycastParams {
   glm::vec4 background;
   glm::vec4 tfRange;
   glm::vec4 tfRangeY;
+  glm::vec4 preRange;
   glm::vec4 valueMap;
   glm::vec4 march;
   glm::vec4 shadingCoeffs;
@@ -23,7 +24,7 @@ struct alignas(16) RaycastParams {
   glm::ivec4 skipDims;
   glm::ivec4 tfInfo;
 };
-// 2 mat4 + 10 vec4 + 4 ivec4, all 16-byte aligned: any change here must change params.glsl.
-static_assert(sizeof(RaycastParams) == 2 * 64 + 14 * 16, "std140 layout of RaycastParams");
+// 2 mat4 + 11 vec4 + 4 ivec4, all 16-byte aligned: any change here must change params.glsl.
+static_assert(sizeof(RaycastParams) == 2 * 64 + 15 * 16, "std140 layout of RaycastParams");
 
 }  // namespace easel

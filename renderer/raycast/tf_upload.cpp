@@ -54,17 +54,36 @@ void TfUpload::table1D(const TfLut& lut) {
   table1DContents_ = lut.rgba;
 }
 
-void TfUpload::table2D(const TfLut2D& t) {
-  if (table2D_ && t.rgba == table2DContents_ && table2DWidth_ == t.nx) return;
-  if (!table2D_ || table2DContents_.size() != t.rgba.size() || table2DWidth_ != t.nx)
+TfUpload::TableInputs TfUpload::inputsOf(const RenderJob& job) {
+  TableInputs in;
+  in.tf = job.tf;
+  in.lut = job.lut.rgba;
+  in.lutLo = job.lut.lo;
+  in.lutHi = job.lut.hi;
+  in.tableSize = job.settings.tfTableSize;
+  in.preIntegrationSize = job.settings.preIntegrationSize;
+  in.perSample = job.opacityPerSample();
+  in.worldStep = job.worldStep();
+  in.unitDistance = job.opacityUnitDistance;
+  const ValueRange r = job.volume->valueRange();
+  in.valueMin = r.min;
+  in.valueMax = r.max;
+  return in;
+}
+
+void TfUpload::table2D(const RenderJob& job, const TableInputs& inputs) {
+  if (table2D_ && inputs == table2DInputs_) return;
+  const TfLut2D t = job.classificationTable2D();
+  if (!table2D_ || table2DSize_ != glm::ivec2(t.nx, t.ny))
     table2D_ = gl::Texture::create2D(GL_RGBA32F, t.nx, t.ny, t.rgba.size() * 16,
                                      "2D transfer-function table (" + std::to_string(t.nx) + "x" +
                                          std::to_string(t.ny) + ")");
   glTextureSubImage2D(table2D_.id(), 0, 0, 0, t.nx, t.ny, GL_RGBA, GL_FLOAT, t.rgba.data());
   linearClamped(table2D_.id());
   gl::checkError("uploading the 2D transfer-function table");
-  table2DContents_ = t.rgba;
-  table2DWidth_ = t.nx;
+  table2DInputs_ = inputs;
+  table2DSize_ = {t.nx, t.ny};
+  table2DRange_ = {t.xlo, t.xhi, t.ylo, t.yhi};
 }
 
 void TfUpload::widgets(const TransferFunction& tf) {
@@ -82,21 +101,29 @@ void TfUpload::widgets(const TransferFunction& tf) {
   pointContents_ = std::move(points);
 }
 
-void TfUpload::preIntegration(const std::vector<glm::vec4>& rgba, int n) {
-  if (pre_ && rgba == preContents_) return;
-  if (!pre_ || preContents_.size() != rgba.size())
-    pre_ = gl::Texture::create2D(GL_RGBA32F, n, n, rgba.size() * 16,
+void TfUpload::preIntegration(const RenderJob& job, const TableInputs& inputs) {
+  if (pre_ && inputs == preInputs_) return;
+  const PreIntegrationTable t = job.preIntegrationTable();
+  const int n = t.n;
+  if (!pre_ || preSize_ != n)
+    pre_ = gl::Texture::create2D(GL_RGBA32F, n, n, t.rgba.size() * 16,
                                  "pre-integration table (" + std::to_string(n) + "x" +
                                      std::to_string(n) + ")");
-  glTextureSubImage2D(pre_.id(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, rgba.data());
+  glTextureSubImage2D(pre_.id(), 0, 0, 0, n, n, GL_RGBA, GL_FLOAT, t.rgba.data());
   linearClamped(pre_.id());
   gl::checkError("uploading the pre-integration table");
-  preContents_ = rgba;
+  preInputs_ = inputs;
+  preSize_ = n;
+  preRange_ = {t.lo, t.hi};
 }
 
 void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams& p) {
   p.tfRangeY = glm::vec4(0.0f);
+  p.preRange = glm::vec4(0.0f);
   p.tfInfo = glm::ivec4(0);
+  const bool cpuTables =
+      key.tfSource == TfSource::Table2D || key.classification == Classification::PreIntegrated;
+  const TableInputs inputs = cpuTables ? inputsOf(job) : TableInputs{};
   auto setX = [&](double lo, double hi, int n) {
     // Padded table ends may pass FLT_MAX for float data at its limits; the scale stays exact.
     const double m = std::numeric_limits<float>::max();
@@ -110,12 +137,13 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams
       setX(job.lut.lo, job.lut.hi, int(job.lut.rgba.size()));
       break;
     case TfSource::Table2D: {
-      const TfLut2D t = job.classificationTable2D();
-      table2D(t);
-      setX(t.xlo, t.xhi, t.nx);
-      p.tfRangeY = glm::vec4(float(t.ylo), float(t.yhi), float((t.ny - 1) / (t.yhi - t.ylo)), 0.0f);
-      p.tfInfo.y = t.nx;
-      p.tfInfo.z = t.ny;
+      table2D(job, inputs);
+      const glm::dvec4 r = table2DRange_;
+      const glm::ivec2 n = table2DSize_;
+      setX(r.x, r.y, n.x);
+      p.tfRangeY = glm::vec4(float(r.z), float(r.w), float((n.y - 1) / (r.w - r.z)), 0.0f);
+      p.tfInfo.y = n.x;
+      p.tfInfo.z = n.y;
       break;
     }
     case TfSource::Analytic:
@@ -125,7 +153,7 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams
   }
   if (key.tfSource != TfSource::Table1D || key.classification == Classification::PreIntegrated)
     table1D_ = gl::Texture(), table1DContents_.clear();
-  if (key.tfSource != TfSource::Table2D) table2D_ = gl::Texture(), table2DContents_.clear();
+  if (key.tfSource != TfSource::Table2D) table2D_ = gl::Texture();
   if (key.tfSource != TfSource::Analytic) {
     widgets_ = gl::Buffer();
     points_ = gl::Buffer();
@@ -133,15 +161,12 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams
     pointContents_.clear();
   }
   if (key.classification == Classification::PreIntegrated) {
-    const int n = job.settings.preIntegrationSize;
-    const PreIntegrationTable t = job.preIntegrationTable();
-    preIntegration(t.rgba, n);
-    p.tfRangeY.w = float((n - 1) / (t.hi - t.lo));
-    p.tfInfo.w = n;
-    p.tfRange.x = float(t.lo);  // pre-integrated frames read no other table: x is the segment table's
+    preIntegration(job, inputs);
+    p.preRange = glm::vec4(float(preRange_.x), float((preSize_ - 1) / (preRange_.y - preRange_.x)),
+                           0.0f, 0.0f);
+    p.tfInfo.w = preSize_;
   } else {
     pre_ = gl::Texture();
-    preContents_.clear();
   }
 }
 

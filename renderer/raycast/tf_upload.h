@@ -4,6 +4,7 @@
 // Each is uploaded only when its contents change, and forms the frame does not use are freed.
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include "renderer/gl/objects.h"
@@ -21,14 +22,33 @@ class TfUpload {
   void bind(const ShaderKey& key) const;
 
  private:
+  // What the CPU-built tables (2D, pre-integration) are made from. They are rebuilt only when
+  // these change: baking them is far more work than a frame's upload check, and it would
+  // otherwise run every frame.
+  struct TableInputs {
+    TransferFunction tf;
+    std::vector<glm::vec4> lut;
+    double lutLo = 0.0, lutHi = 0.0;
+    int tableSize = 0, preIntegrationSize = 0;
+    bool perSample = false;
+    double worldStep = 0.0, unitDistance = 0.0;
+    double valueMin = 0.0, valueMax = 0.0;
+    friend bool operator==(const TableInputs&, const TableInputs&) = default;
+  };
+  static TableInputs inputsOf(const RenderJob& job);
+
   void table1D(const TfLut& lut);
-  void table2D(const TfLut2D& lut);
+  void table2D(const RenderJob& job, const TableInputs& inputs);
   void widgets(const TransferFunction& tf);
-  void preIntegration(const std::vector<glm::vec4>& rgba, int n);
+  void preIntegration(const RenderJob& job, const TableInputs& inputs);
 
   gl::Texture table1D_, table2D_, pre_;
-  std::vector<glm::vec4> table1DContents_, table2DContents_, preContents_;
-  int table2DWidth_ = 0;
+  std::vector<glm::vec4> table1DContents_;
+  TableInputs table2DInputs_, preInputs_;
+  glm::ivec2 table2DSize_{0, 0};
+  glm::dvec4 table2DRange_{0.0};  // xlo, xhi, ylo, yhi
+  int preSize_ = 0;
+  glm::dvec2 preRange_{0.0};      // lo, hi
   gl::Buffer widgets_, points_;
   std::vector<glm::vec4> widgetContents_, pointContents_;
 };

@@ -9,7 +9,8 @@ layout(std140, binding = 0) uniform RaycastParams {
   vec4 camForward;
   vec4 background;
   vec4 tfRange;           // lo, hi, (n - 1) / (hi - lo), n  (x axis of every table)
-  vec4 tfRangeY;          // y lo, y hi, (ny - 1) / (yhi - ylo), pre-integration (n - 1) / (hi - lo)
+  vec4 tfRangeY;          // y lo, y hi, (ny - 1) / (yhi - ylo)
+  vec4 preRange;          // pre-integration table: lo, (n - 1) / (hi - lo)
   vec4 valueMap;          // physical value = texel * valueMap.x + valueMap.y
   vec4 march;             // dt (mm), dt / opacity unit distance, early termination, orthographic
   vec4 shadingCoeffs;     // ambient, diffuse, specular, shininess

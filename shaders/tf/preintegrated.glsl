@@ -6,6 +6,6 @@
 layout(binding = 6) uniform sampler2D preTex;  // RGBA32F, n by n, x = front, y = back
 
 vec4 classifySegment(float front, float back) {
-  vec2 f = vec2(front, back) * P.tfRangeY.w - P.tfRange.x * P.tfRangeY.w;  // (table1d.glsl)
+  vec2 f = vec2(front, back) * P.preRange.y - P.preRange.x * P.preRange.y;  // (table1d.glsl)
   return bilinearFetch(preTex, f, vec2(float(P.tfInfo.w)));
 }
