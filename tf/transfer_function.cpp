@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "data/enum_names.h"
 #include "data/error.h"
 #include "tf/opacity_correction.h"
 
@@ -14,10 +15,10 @@ const char* combineRuleName(CombineRule r) {
 }
 
 bool combineRuleFromName(const std::string& name, CombineRule* out) {
-  if (name == "max-opacity") *out = CombineRule::MaxOpacity;
-  else if (name == "additive") *out = CombineRule::Additive;
-  else return false;
-  return true;
+  const auto r =
+      enumFromName(name, {CombineRule::MaxOpacity, CombineRule::Additive}, combineRuleName);
+  if (r) *out = *r;
+  return r.has_value();
 }
 
 void ColourMixer::add(const glm::dvec3& rgb, double alpha) {

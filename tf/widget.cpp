@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "data/enum_names.h"
 #include "data/error.h"
 
 namespace easel {
@@ -85,12 +86,10 @@ const char* axesName(WidgetAxes a) {
 }
 
 bool axesFromName(const std::string& name, WidgetAxes* out) {
-  for (WidgetAxes a : {WidgetAxes::Value, WidgetAxes::ValueGradient, WidgetAxes::TwoChannels})
-    if (name == axesName(a)) {
-      *out = a;
-      return true;
-    }
-  return false;
+  const auto a = enumFromName(
+      name, {WidgetAxes::Value, WidgetAxes::ValueGradient, WidgetAxes::TwoChannels}, axesName);
+  if (a) *out = *a;
+  return a.has_value();
 }
 
 bool Widget::is2D() const { return isShape2D(shape); }

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "data/enum_names.h"
+
 namespace easel {
 
 namespace {
@@ -58,9 +60,7 @@ const char* tfEvaluationName(TfEvaluation e) {
 }
 
 std::optional<TfEvaluation> tfEvaluationFromName(const std::string& name) {
-  for (TfEvaluation e : {TfEvaluation::Table, TfEvaluation::Analytic})
-    if (name == tfEvaluationName(e)) return e;
-  return std::nullopt;
+  return enumFromName(name, {TfEvaluation::Table, TfEvaluation::Analytic}, tfEvaluationName);
 }
 
 const char* classificationName(Classification c) {
@@ -73,10 +73,9 @@ const char* classificationName(Classification c) {
 }
 
 std::optional<Classification> classificationFromName(const std::string& name) {
-  for (Classification c :
-       {Classification::Post, Classification::Pre, Classification::PreIntegrated})
-    if (name == classificationName(c)) return c;
-  return std::nullopt;
+  return enumFromName(name,
+                      {Classification::Post, Classification::Pre, Classification::PreIntegrated},
+                      classificationName);
 }
 
 const char* opacityCorrectionName(OpacityCorrection c) {
@@ -84,15 +83,13 @@ const char* opacityCorrectionName(OpacityCorrection c) {
 }
 
 std::optional<OpacityCorrection> opacityCorrectionFromName(const std::string& name) {
-  for (OpacityCorrection c : {OpacityCorrection::Table, OpacityCorrection::PerSample})
-    if (name == opacityCorrectionName(c)) return c;
-  return std::nullopt;
+  return enumFromName(name, {OpacityCorrection::Table, OpacityCorrection::PerSample},
+                      opacityCorrectionName);
 }
 
 std::optional<Kernel> kernelFromName(const std::string& name) {
-  for (Kernel k : {Kernel::Nearest, Kernel::Trilinear, Kernel::TricubicBSpline})
-    if (name == kernelName(k)) return k;
-  return std::nullopt;
+  return enumFromName(name, {Kernel::Nearest, Kernel::Trilinear, Kernel::TricubicBSpline},
+                      kernelName);
 }
 
 std::string sceneDifference(const Scene& a, const Scene& b) {
