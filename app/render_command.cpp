@@ -13,6 +13,10 @@
 #include "app/options.h"
 #include "data/error.h"
 #include "data/io/load_volume.h"
+#include "fusion/render/fused_frame.h"
+#include "fusion/render/fused_raycaster.h"
+#include "fusion/render/fused_reference.h"
+#include "fusion/render/image_intermix.h"
 #include "renderer/frame_setup.h"
 #include "renderer/gl/context.h"
 #include "renderer/gl/objects.h"
@@ -30,6 +34,7 @@ struct RenderOptions {
   std::string series;
   std::string dumpShaders;
   std::string statsFile;
+  std::string fusion = "bsp";
   bool reference = false;
   bool explain = false;
   CommonRenderOptions common;
@@ -43,6 +48,7 @@ void refuseToOverwriteInputs(const Scene& scene, const std::string& output) {
   if (!scene.path.empty() && fs::exists(scene.path)) inputs.push_back(scene.path);
   for (const auto& v : scene.volumes)
     if (!v.file.empty()) inputs.push_back(v.file);
+  for (const auto& m : scene.meshes) inputs.push_back(m.file);
   for (const auto& in : inputs) {
     const fs::path p = fs::weakly_canonical(fs::absolute(in));
     const bool inside = fs::is_directory(p) && out.parent_path().string().rfind(p.string(), 0) == 0;
@@ -52,28 +58,32 @@ void refuseToOverwriteInputs(const Scene& scene, const std::string& output) {
   }
 }
 
-void run(const RenderOptions& o) {
-  Scene scene = sceneForInput(o.input);
-  if (!o.series.empty())
-    for (auto& v : scene.volumes) v.series = o.series;
-  if (!o.preset.empty() && !o.common.tfFile.empty())
-    throw Error("--preset and --tf both choose the transfer function; give one");
-  if (!o.preset.empty())
-    for (auto& v : scene.volumes) v.transferFunction = o.preset;
-  applyTransferFunctionFile(o.common, scene);
-  applyCommonOptions(o.common, scene.render);
-  std::string output = o.output.empty() ? scene.output : o.output;
-  if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
-
-  refuseToOverwriteInputs(scene, output);
-  Frame frame = prepareFrame(scene);
-  for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
-
+struct RenderResult {
   Image image;
   std::string device;
   double ms = 0.0;
+  double dispatchMs = -1.0;  // the GPU dispatch alone (no uploads, compilation, read-back)
   std::uint64_t samples = 0;
   std::string variant;
+};
+
+void printAllocations() {
+  std::printf("GPU allocations (live):\n");
+  for (const auto& a : gl::liveAllocations())
+    std::printf("  %10zu bytes  %-10s %s\n", a.bytes, a.kind.c_str(), a.label.c_str());
+  std::printf("  %10zu bytes  total\n", gl::liveAllocationBytes());
+}
+
+RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
+  Frame frame = prepareFrame(scene);
+  for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+
+  RenderResult r;
+  Image& image = r.image;
+  std::string& device = r.device;
+  double& ms = r.ms;
+  std::uint64_t& samples = r.samples;
+  std::string& variant = r.variant;
   if (o.reference) {
     ReferenceStats stats;
     const auto t0 = std::chrono::steady_clock::now();
@@ -92,6 +102,7 @@ void run(const RenderOptions& o) {
     image = raycaster.render(frame.job, &stats);
     ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     samples = stats.samples;
+    r.dispatchMs = stats.dispatchMilliseconds;
     device = ctx->description();
     variant = stats.key.name();
     if (o.explain) {
@@ -105,21 +116,94 @@ void run(const RenderOptions& o) {
                                                  : "left out (it only pays below 85%)");
       std::printf("variants compiled:\n");
       for (const auto& v : raycaster.compiledVariants()) std::printf("  %s\n", v.c_str());
-      std::printf("GPU allocations (live):\n");
-      for (const auto& a : gl::liveAllocations())
-        std::printf("  %10zu bytes  %-10s %s\n", a.bytes, a.kind.c_str(), a.label.c_str());
-      std::printf("  %10zu bytes  total\n", gl::liveAllocationBytes());
+      printAllocations();
     }
   }
+  return r;
+}
+
+// Several volumes or meshes: the BSP raycaster, its brute-force baseline, image-level
+// intermixing, or the CPU reference.
+RenderResult renderFused(const RenderOptions& o, const Scene& scene) {
+  FusedFrame frame = prepareFusedFrame(scene);
+  for (const auto& v : frame.volumes)
+    for (const auto& w : v->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+  RenderResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (o.reference) {
+    ReferenceStats stats;
+    r.image = renderFusedReference(frame.job, &stats);
+    r.ms = elapsed();
+    r.samples = stats.samples;
+    r.device = "CPU reference (double precision, brute force)";
+    r.variant = "fused-reference";
+    return r;
+  }
+  auto ctx = gl::createHeadlessContext(backendFromOptions(o.common));
+  applyGpuBudget(o.common);
+  r.device = ctx->description();
+  if (o.fusion == "image") {
+    ImageIntermixer mixer;
+    r.image = mixer.render(frame.job);
+    r.ms = elapsed();
+    r.variant = "image-level-intermixing";
+    return r;
+  }
+  FusedRaycaster raycaster;
+  if (!o.dumpShaders.empty()) raycaster.setShaderDumpDir(o.dumpShaders);
+  FusedStats stats;
+  r.image = raycaster.render(frame.job, &stats,
+                             o.fusion == "brute-force" ? FusionMode::BruteForce : FusionMode::Bsp);
+  r.ms = elapsed();
+  r.samples = stats.samples;
+  r.dispatchMs = stats.dispatchMilliseconds;
+  r.variant = stats.key.name();
+  if (o.explain) {
+    std::printf("shader key:  %s\n", stats.key.name().c_str());
+    for (const auto& [name, value] : stats.key.defines())
+      std::printf("  #define %s %s\n", name.c_str(), value.c_str());
+    std::printf("BSP: %d regions over %d visible volumes (built in %.3f ms)\n", stats.regions,
+                stats.visibleVolumes, stats.bspMilliseconds);
+    const FusedBoxes& boxes = raycaster.boxes();
+    for (std::size_t b = 0; b < boxes.boxes.size(); ++b) {
+      const auto& box = boxes.boxes[b];
+      std::printf("  volume %d: visible index box [%g %g %g] .. [%g %g %g]\n", boxes.volumeOf[b],
+                  box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z);
+    }
+    printAllocations();
+  }
+  return r;
+}
+
+void run(const RenderOptions& o) {
+  Scene scene = sceneForInput(o.input);
+  if (!o.series.empty())
+    for (auto& v : scene.volumes) v.series = o.series;
+  if (!o.preset.empty() && !o.common.tfFile.empty())
+    throw Error("--preset and --tf both choose the transfer function; give one");
+  if (!o.preset.empty())
+    for (auto& v : scene.volumes) v.transferFunction = o.preset;
+  applyTransferFunctionFile(o.common, scene);
+  applyCommonOptions(o.common, scene.render);
+  std::string output = o.output.empty() ? scene.output : o.output;
+  if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
+
+  refuseToOverwriteInputs(scene, output);
+  const RenderResult r = needsFusion(scene) ? renderFused(o, scene) : renderSingle(o, scene);
+  const Image& image = r.image;
   writeImage(image, output);
   std::fprintf(stderr, "easel: %s -> %s (%dx%d, %s, %.1f ms, %llu samples, %s)\n",
-               o.input.c_str(), output.c_str(), image.width, image.height, variant.c_str(), ms,
-               (unsigned long long)samples, device.c_str());
+               o.input.c_str(), output.c_str(), image.width, image.height, r.variant.c_str(), r.ms,
+               (unsigned long long)r.samples, r.device.c_str());
   if (!o.statsFile.empty()) {
     const nlohmann::json stats = {{"input", o.input},     {"output", output},
                                   {"width", image.width}, {"height", image.height},
-                                  {"ms", ms},             {"samples", samples},
-                                  {"variant", variant},   {"device", device}};
+                                  {"ms", r.ms},           {"samples", r.samples},
+                                  {"variant", r.variant}, {"device", r.device},
+                                  {"dispatch_ms", r.dispatchMs}};
     std::ofstream s(o.statsFile);
     s << stats.dump(1) << "\n";
     if (!s) throw Error(o.statsFile + ": cannot write the stats file");
@@ -138,6 +222,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--preset", o->preset, "Transfer-function preset for the volume (e.g. ct-bone)");
   cmd->add_option("--series", o->series, "DICOM SeriesInstanceUID to load from a directory");
   cmd->add_flag("--reference", o->reference, "Render with the CPU reference instead of the GPU");
+  cmd->add_option("--fusion", o->fusion,
+                  "Fused scenes (several volumes or meshes): bsp (default), brute-force (every "
+                  "volume tested at every sample) or image (image-level intermixing baseline)")
+      ->check(CLI::IsMember({"bsp", "brute-force", "image"}));
   cmd->add_flag("--explain", o->explain,
                 "Print the shader key, compiled variants and live GPU allocations");
   cmd->add_option("--dump-shaders", o->dumpShaders, "Write every assembled shader variant here");

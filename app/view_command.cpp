@@ -16,6 +16,8 @@
 #include "app/commands.h"
 #include "app/options.h"
 #include "data/io/load_volume.h"
+#include "fusion/render/fused_frame.h"
+#include "fusion/render/fused_raycaster.h"
 #include "renderer/frame_setup.h"
 #include "renderer/gl/context.h"
 #include "renderer/raycast/gpu_raycaster.h"
@@ -54,14 +56,35 @@ void run(const ViewOptions& o) {
   applyTransferFunctionFile(o.common, scene);
   applyCommonOptions(o.common, scene.render);
   if (o.common.size.empty()) scene.render.width = scene.render.height = 512;
-  Frame frame = prepareFrame(scene);
-  auto ctx = gl::createWindowContext(frame.job.settings.width, frame.job.settings.height,
-                                     "Easel - " + o.input, true);
+  // What the window draws, behind one call: the single-volume raycaster, or the fused one for
+  // scenes with several visible volumes or meshes.
+  std::unique_ptr<Frame> single;
+  std::unique_ptr<FusedFrame> fused;
+  if (needsFusion(scene)) fused = std::make_unique<FusedFrame>(prepareFusedFrame(scene));
+  else single = std::make_unique<Frame>(prepareFrame(scene));
+  RenderSettings& settings = fused ? fused->job.settings : single->job.settings;
+  Camera& camera = fused ? fused->job.camera : single->job.camera;
+  auto ctx = gl::createWindowContext(settings.width, settings.height, "Easel - " + o.input, true);
   GLFWwindow* win = ctx->window();
-  GpuRaycaster raycaster;
+  std::unique_ptr<GpuRaycaster> raycaster;
+  std::unique_ptr<FusedRaycaster> fusedRaycaster;
+  if (fused) fusedRaycaster = std::make_unique<FusedRaycaster>();
+  else raycaster = std::make_unique<GpuRaycaster>();
+  auto draw = [&](double* ms) {
+    if (fused) {
+      FusedStats stats;
+      Image img = fusedRaycaster->render(fused->job, &stats);
+      *ms = stats.dispatchMilliseconds;
+      return img;
+    }
+    RaycastStats stats;
+    Image img = raycaster->render(single->job, &stats);
+    *ms = stats.dispatchMilliseconds;
+    return img;
+  };
 
   Interaction ui;
-  ui.camera = ui.home = frame.job.camera;
+  ui.camera = ui.home = camera;
   glfwSetWindowUserPointer(win, &ui);
   glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int button, int action, int) {
     auto* s = static_cast<Interaction*>(glfwGetWindowUserPointer(w));
@@ -100,15 +123,15 @@ void run(const ViewOptions& o) {
   while (!glfwWindowShouldClose(win)) {
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
-    if (fw > 0 && fh > 0 && (fw != frame.job.settings.width || fh != frame.job.settings.height)) {
-      frame.job.settings.width = fw;
-      frame.job.settings.height = fh;
+    if (fw > 0 && fh > 0 && (fw != settings.width || fh != settings.height)) {
+      settings.width = fw;
+      settings.height = fh;
       ui.dirty = true;
     }
     if (ui.dirty) {
-      frame.job.camera = ui.camera;
-      RaycastStats stats;
-      image = raycaster.render(frame.job, &stats);
+      camera = ui.camera;
+      double ms = 0.0;
+      image = draw(&ms);
       shown = gl::Texture::create2D(GL_RGBA32F, image.width, image.height,
                                     image.rgba.size() * 16, "viewer display image");
       glTextureSubImage2D(shown.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT,
@@ -116,7 +139,7 @@ void run(const ViewOptions& o) {
       glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, shown.id(), 0);
       char title[256];
       std::snprintf(title, sizeof title, "Easel - %s - %.0f ms", o.input.c_str(),
-                    stats.dispatchMilliseconds);
+                    ms);
       glfwSetWindowTitle(win, title);
       ui.dirty = false;
     }

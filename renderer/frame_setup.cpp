@@ -76,17 +76,21 @@ Scene sceneForInput(const std::string& input) {
 
 Frame prepareFrame(const Scene& scene) {
   if (scene.volumes.empty()) throw Error(scene.path + ": the scene has no volume to render");
-  if (scene.volumes.size() > 1)
-    throw Error(scene.path + ": the scene has " + std::to_string(scene.volumes.size()) +
-                " volumes; this build renders single-volume scenes only (multi-volume fusion "
-                "is not implemented yet)");
-  if (!scene.meshes.empty())
-    throw Error(scene.path + ": the scene has " + std::to_string(scene.meshes.size()) +
-                " meshes; drawing meshes is not implemented yet");
+  std::vector<const VolumeEntry*> visible;
+  for (const VolumeEntry& v : scene.volumes)
+    if (v.visible) visible.push_back(&v);
+  if (visible.empty())
+    throw Error(scene.path + ": every volume of the scene is hidden (\"visible\": false); "
+                             "nothing to render");
+  if (visible.size() > 1 || !scene.meshes.empty())
+    throw Error(scene.path + ": the scene has " + std::to_string(visible.size()) +
+                " visible volumes and " + std::to_string(scene.meshes.size()) +
+                " meshes; such scenes are drawn by the fused renderer "
+                "(fusion/render/fused_frame.h), not the single-volume one");
   Frame f;
   f.scene = scene;
-  f.volume = std::make_unique<Volume>(loadSceneVolume(scene.volumes[0]));
-  f.transferFunction = resolveTransferFunction(scene, scene.volumes[0], *f.volume);
+  f.volume = std::make_unique<Volume>(loadSceneVolume(*visible[0]));
+  f.transferFunction = resolveTransferFunction(scene, *visible[0], *f.volume);
   f.job.volume = f.volume.get();
   f.job.camera = scene.camera ? *scene.camera : defaultCamera(*f.volume);
   f.job.settings = scene.render;

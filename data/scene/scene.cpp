@@ -105,6 +105,8 @@ std::string sceneDifference(const Scene& a, const Scene& b) {
     d(p + "series", x.series, y.series);
     d(p + "transform", x.transform, y.transform);
     d(p + "transfer_function", x.transferFunction, y.transferFunction);
+    d(p + "visible", x.visible, y.visible);
+    d(p + "weight", x.weight, y.weight);
     if (!x.phantom.empty()) d(p + "phantom options", x.phantomOptions, y.phantomOptions);
   }
   d("meshes.size", a.meshes.size(), b.meshes.size());

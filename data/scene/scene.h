@@ -93,6 +93,8 @@ struct VolumeEntry {
   std::string transferFunction;         // name in Scene::transferFunctions, or a preset name;
                                         // empty: the renderer's default for the data
   PhantomOptions phantomOptions;        // phantoms only (dims, spacing, seed, noise...)
+  bool visible = true;                  // hidden volumes are not loaded or drawn
+  double weight = 1.0;                  // fused scenes: scales the volume's sample opacity, [0, 1]
   std::string where;
   std::string transferFunctionWhere;    // of the "transfer_function" value, for resolver errors
 };

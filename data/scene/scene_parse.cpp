@@ -97,8 +97,8 @@ glm::dmat4 Reader::transform(const Json& j, const std::string& pointer) const {
 
 VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
   checkKeys(j, pointer,
-            {"file", "phantom", "series", "transform", "transfer_function", "dims", "spacing",
-             "seed", "noise_hu", "contrast", "psf_sigma"});
+            {"file", "phantom", "series", "transform", "transfer_function", "visible", "weight",
+             "dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma"});
   VolumeEntry v;
   v.where = where(pointer);
   const Json* file = member(j, "file");
@@ -144,6 +144,8 @@ VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
   }
   if (const Json* s = member(j, "series")) v.series = string(*s, at(pointer, "series"));
   if (const Json* t = member(j, "transform")) v.transform = transform(*t, at(pointer, "transform"));
+  if (const Json* b = member(j, "visible")) v.visible = boolean(*b, at(pointer, "visible"));
+  if (const Json* w = member(j, "weight")) v.weight = number(*w, at(pointer, "weight"), {0.0, 1.0});
   if (const Json* t = member(j, "transfer_function")) {
     v.transferFunction = string(*t, at(pointer, "transfer_function"));
     v.transferFunctionWhere = where(at(pointer, "transfer_function"));

@@ -72,6 +72,8 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
     }
     if (!isIdentity(v.transform)) e["transform"] = matrix(v.transform);
     if (!v.transferFunction.empty()) e["transfer_function"] = v.transferFunction;
+    if (!v.visible) e["visible"] = false;
+    if (v.weight != 1.0) e["weight"] = v.weight;
     volumes.push_back(e);
   }
   j["volumes"] = volumes;

@@ -266,4 +266,23 @@ Program& Program::operator=(Program&& o) noexcept {
   return *this;
 }
 
+void FramebufferDeleter::operator()(GLuint id) const { glDeleteFramebuffers(1, &id); }
+void VertexArrayDeleter::operator()(GLuint id) const { glDeleteVertexArrays(1, &id); }
+
+Framebuffer createFramebuffer(const std::string& label) {
+  GLuint id = 0;
+  glCreateFramebuffers(1, &id);
+  if (id == 0) throw Error("glCreateFramebuffers failed (" + label + ")");
+  glObjectLabel(GL_FRAMEBUFFER, id, -1, label.c_str());
+  return Framebuffer(id);
+}
+
+VertexArray createVertexArray(const std::string& label) {
+  GLuint id = 0;
+  glCreateVertexArrays(1, &id);
+  if (id == 0) throw Error("glCreateVertexArrays failed (" + label + ")");
+  glObjectLabel(GL_VERTEX_ARRAY, id, -1, label.c_str());
+  return VertexArray(id);
+}
+
 }  // namespace easel::gl

@@ -4,6 +4,7 @@
 // size and purpose in a live registry, so `--explain` reports what the GPU actually holds.
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "renderer/gl/gl.h"
@@ -88,6 +89,46 @@ class Program {
  private:
   GLuint id_ = 0;
 };
+
+// Owner of a GL name that holds no memory of its own (framebuffers, vertex arrays): move-only,
+// deleted by `Deleter` in the destructor.
+template <class Deleter>
+class UniqueName {
+ public:
+  UniqueName() = default;
+  explicit UniqueName(GLuint id) : id_(id) {}
+  ~UniqueName() {
+    if (id_ != 0) Deleter{}(id_);
+  }
+  UniqueName(UniqueName&& o) noexcept : id_(o.id_) { o.id_ = 0; }
+  UniqueName& operator=(UniqueName&& o) noexcept {
+    if (this != &o) {
+      UniqueName old(std::move(*this));
+      id_ = o.id_;
+      o.id_ = 0;
+    }
+    return *this;
+  }
+  UniqueName(const UniqueName&) = delete;
+  UniqueName& operator=(const UniqueName&) = delete;
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+
+ private:
+  GLuint id_ = 0;
+};
+
+struct FramebufferDeleter {
+  void operator()(GLuint id) const;
+};
+struct VertexArrayDeleter {
+  void operator()(GLuint id) const;
+};
+using Framebuffer = UniqueName<FramebufferDeleter>;
+using VertexArray = UniqueName<VertexArrayDeleter>;
+// glCreateFramebuffers / glCreateVertexArrays, labelled for debuggers.
+Framebuffer createFramebuffer(const std::string& label);
+VertexArray createVertexArray(const std::string& label);
 
 // Throws easel::Error if glGetError reports anything, naming `what`.
 void checkError(const char* what);

@@ -1,10 +1,7 @@
 #include "renderer/raycast/gpu_raycaster.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -12,8 +9,6 @@
 
 #include "data/error.h"
 #include "renderer/raycast/raycast_params.h"
-#include "renderer/shader/assembler.h"
-#include "renderer/shader/compile.h"
 #include "renderer/raycast/volume_texture.h"
 
 namespace easel {
@@ -33,31 +28,9 @@ struct GpuRaycaster::VolumeUpload {
 GpuRaycaster::GpuRaycaster() {
   params_ = gl::Buffer::create(sizeof(RaycastParams), nullptr, GL_DYNAMIC_STORAGE_BIT,
                                "raycast parameters (uniform block)");
-  counter_ = gl::Buffer::create(sizeof(std::uint32_t), nullptr,
-                                GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT,
-                                "raycast sample counter");
 }
 
 GpuRaycaster::~GpuRaycaster() = default;
-
-std::vector<std::string> GpuRaycaster::compiledVariants() const {
-  std::vector<std::string> names;
-  for (const auto& [key, prog] : programs_) names.push_back(key.name());
-  return names;
-}
-
-const gl::Program& GpuRaycaster::program(const ShaderKey& key) {
-  auto it = programs_.find(key);
-  if (it != programs_.end()) return it->second;
-  const shader::AssembledSource src = shader::assemble(
-      "raycast/raycast.comp.glsl", key.defines(),
-      shader::directoryLoader(shader::defaultShaderDir()));
-  if (!dumpDir_.empty()) {
-    std::filesystem::create_directories(dumpDir_);
-    std::ofstream(std::filesystem::path(dumpDir_) / (key.name() + ".comp")) << src.text;
-  }
-  return programs_.emplace(key, shader::compileCompute(src, key.name())).first->second;
-}
 
 GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v) {
   // The revision catches voxels edited in place (same buffer, same size).
@@ -129,20 +102,18 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
     // without it, and the occupancy texture is let go.
     if (occupiedFraction > kSkippingPaysBelow) key.emptySpaceSkipping = false;
   }
-  const gl::Program& prog = program(key);
+  const gl::Program& prog = programs_.get(key);
 
   // Parameters (float on the GPU; the camera frame is built in double first).
   RaycastParams p{};
   const glm::dmat4 worldToIndex = glm::inverse(vol.voxelToWorld);
   p.worldToIndex = glm::mat4(worldToIndex);
   p.gradientToWorld = glm::mat4(glm::dmat4(glm::transpose(glm::dmat3(worldToIndex))));
-  const CameraBasis b = cameraBasis(job.camera);
-  const double h = viewPlaneHeight(job.camera);
-  const double aspect = double(s.width) / double(s.height);
-  p.eye = glm::vec4(glm::vec3(job.camera.eye), 1.0f);
-  p.camRight = glm::vec4(glm::vec3(b.right * (h * aspect)), 0.0f);
-  p.camUp = glm::vec4(glm::vec3(b.up * h), 0.0f);
-  p.camForward = glm::vec4(glm::vec3(b.forward), 0.0f);
+  const CameraRays rays = cameraRays(job.camera, s.width, s.height);
+  p.eye = rays.eye;
+  p.camRight = rays.right;
+  p.camUp = rays.up;
+  p.camForward = rays.forward;
   p.background = glm::vec4(s.background);
   tf_.prepare(job, key, p);
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
@@ -156,48 +127,16 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   p.imageSize = glm::ivec4(s.width, s.height, 0, 0);
   p.skipDims = glm::ivec4(vu.grid.dims[0], vu.grid.dims[1], vu.grid.dims[2], 0);
   glNamedBufferSubData(params_.id(), 0, sizeof(p), &p);
-  const std::uint32_t zero = 0;
-  glNamedBufferSubData(counter_.id(), 0, sizeof(zero), &zero);
-
-  // Output images are kept between frames of the same size.
-  if (!colour_ || outputSize_ != glm::ivec2(s.width, s.height)) {
-    colour_ = gl::Texture();
-    depth_ = gl::Texture();
-    colour_ = gl::Texture::create2D(GL_RGBA32F, s.width, s.height,
-                                    std::size_t(s.width) * s.height * 16,
-                                    "raycast colour image (RGBA32F)");
-    depth_ = gl::Texture::create2D(GL_R32F, s.width, s.height,
-                                   std::size_t(s.width) * s.height * 4,
-                                   "raycast depth image (R32F)");
-    outputSize_ = {s.width, s.height};
-  }
 
   glUseProgram(prog.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counter_.id());
   glBindTextureUnit(0, vu.gpu.texture.id());
   tf_.bind(key);
   if (key.emptySpaceSkipping) glBindTextureUnit(2, vu.occupancy.id());
-  glBindImageTexture(0, colour_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-
-  // Wall clock around dispatch + finish: llvmpipe answers GL_TIME_ELAPSED queries on compute
-  // dispatches with ~0, so a timer query would not measure anything there.
-  const auto t0 = std::chrono::steady_clock::now();
-  glDispatchCompute(GLuint((s.width + 7) / 8), GLuint((s.height + 7) / 8), 1);
-  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  glFinish();
-  const double dispatchMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-
-  Image img(s.width, s.height);
-  img.depth.resize(std::size_t(s.width) * s.height);
-  glGetTextureImage(colour_.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(img.rgba.size() * 16),
-                    img.rgba.data());
-  glGetTextureImage(depth_.id(), 0, GL_RED, GL_FLOAT, GLsizei(img.depth.size() * 4),
-                    img.depth.data());
-  std::uint32_t samples = 0;
-  glGetNamedBufferSubData(counter_.id(), 0, sizeof(samples), &samples);
+  output_.bind(s.width, s.height);
+  const double dispatchMs = output_.dispatch();
+  Image img = output_.readBack();
+  const std::uint32_t samples = output_.samples();
   gl::checkError("raycasting");
   if (stats) {
     stats->samples = samples;

@@ -12,10 +12,12 @@
 
 #include "data/image.h"
 #include "renderer/gl/objects.h"
+#include "renderer/raycast/frame_output.h"
 #include "renderer/raycast/shader_key.h"
 #include "renderer/raycast/skip_grid.h"
 #include "renderer/raycast/tf_upload.h"
 #include "renderer/render_job.h"
+#include "renderer/shader/program_cache.h"
 
 namespace easel {
 
@@ -44,26 +46,22 @@ class GpuRaycaster {
   Image render(const RenderJob& job, RaycastStats* stats = nullptr);
 
   // Where to write every assembled shader variant as it is compiled (empty: nowhere).
-  void setShaderDumpDir(std::string dir) { dumpDir_ = std::move(dir); }
+  void setShaderDumpDir(std::string dir) { programs_.setDumpDir(std::move(dir)); }
   // Names of the programs compiled so far.
-  std::vector<std::string> compiledVariants() const;
+  std::vector<std::string> compiledVariants() const { return programs_.names(); }
 
  private:
   struct VolumeUpload;
-  const gl::Program& program(const ShaderKey& key);
   VolumeUpload& upload(const Volume& volume);
   // Returns the fraction of occupied bricks; keeps an occupancy texture only if skipping will be
   // used (fraction <= kSkippingPaysBelow) and frees it otherwise.
   double uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block);
 
-  std::map<ShaderKey, gl::Program> programs_;
+  shader::ProgramCache<ShaderKey> programs_{"raycast/raycast.comp.glsl"};
   std::unique_ptr<VolumeUpload> volume_;
   TfUpload tf_;
-  gl::Texture colour_, depth_;
-  glm::ivec2 outputSize_{0, 0};
+  FrameOutput output_{"raycast"};
   gl::Buffer params_;
-  gl::Buffer counter_;
-  std::string dumpDir_;
 };
 
 }  // namespace easel

@@ -15,19 +15,11 @@
 #include "tf/preintegration.h"
 #include "renderer/reference/ray_box.h"
 #include "renderer/reference/reconstruct.h"
+#include "renderer/reference/sample_shading.h"
 
 namespace easel {
 
 namespace {
-
-double reconstruct(const Volume& v, Kernel kernel, const glm::dvec3& p) {
-  switch (kernel) {
-    case Kernel::Nearest: return sampleNearest(v, p);
-    case Kernel::Trilinear: return sampleTrilinear(v, p);
-    case Kernel::TricubicBSpline: return sampleBSpline64(v, p);
-  }
-  return 0.0;
-}
 
 struct Prepared {
   TfLut lut;                   // opacity already corrected when the job asks for Table
@@ -71,17 +63,6 @@ glm::dvec4 classify(const RenderJob& job, const Prepared& prep, double value, do
   if (prep.analytic) return job.tf.evaluate(value, y);
   if (prep.table2D) return prep.lut2D.sample(value, y);
   return prep.lut.sample(value);
-}
-
-glm::dvec3 gradientWorld(const Volume& vol, Kernel kernel, const Prepared& prep,
-                         const glm::dvec3& p) {
-  glm::dvec3 g;
-  for (int axis = 0; axis < 3; ++axis) {
-    glm::dvec3 e(0.0);
-    e[axis] = 1.0;
-    g[axis] = 0.5 * (reconstruct(vol, kernel, p + e) - reconstruct(vol, kernel, p - e));
-  }
-  return prep.gradientToWorld * g;
 }
 
 // Pre-classification (shaders/raycast/preclassify.glsl): the voxels around p classified, then
@@ -140,14 +121,14 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
     if (mode == Classification::Pre) {
       c = preClassify(job, prep, p);
       if (c.a < 0.0) continue;  // the kernel touched a NaN/Inf voxel: transparent
-      if (job.settings.shading) gw = gradientWorld(vol, kernel, prep, p);
+      if (job.settings.shading) gw = gradientWorld(vol, kernel, prep.gradientToWorld, p);
     } else {
-      const double value = reconstruct(vol, kernel, p);
+      const double value = reconstructValue(vol, kernel, p);
       if (!std::isfinite(value)) {  // kernel touched a NaN/Inf voxel: transparent
         haveFront = false;
         continue;
       }
-      if (needGradient) gw = gradientWorld(vol, kernel, prep, p);
+      if (needGradient) gw = gradientWorld(vol, kernel, prep.gradientToWorld, p);
       if (mode == Classification::PreIntegrated) {
         if (!haveFront) {
           front = value;
@@ -164,16 +145,7 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
     const double a = prep.perSample ? correctedOpacity(c.a, prep.stepInUnits) : c.a;
     if (a <= 0.0) continue;
     glm::dvec3 rgb(c);
-    if (job.settings.shading) {
-      const double len = glm::length(gw);
-      if (std::isfinite(len) && len > 1e-8) {
-        const glm::dvec3 n = -gw / len;
-        const double ndotl = std::abs(glm::dot(n, -ray.dir));  // headlight: L = H = -dir
-        rgb = glm::min(rgb * (sp.ambient + sp.diffuse * ndotl) +
-                           glm::dvec3(sp.specular * std::pow(ndotl, sp.shininess)),
-                       glm::dvec3(1.0));  // highlights clamped, as in shade.glsl
-      }
-    }
+    if (job.settings.shading) rgb = shadeHeadlight(rgb, gw, ray.dir, sp);
     colour += (1.0 - alpha) * a * rgb;
     alpha += (1.0 - alpha) * a;
     if (alpha >= 0.5 && !std::isfinite(r.depth)) r.depth = t;
@@ -189,19 +161,20 @@ RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay) {
   return trace(job, prepare(job), worldRay);
 }
 
-Image renderReference(const RenderJob& job, ReferenceStats* stats, int threads) {
-  const Prepared prep = prepare(job);
-  const int w = job.settings.width, h = job.settings.height;
+Image renderRays(const Camera& camera, const RenderSettings& settings,
+                 const std::function<RayResult(const Ray&)>& traceRay, ReferenceStats* stats,
+                 int threads) {
+  const int w = settings.width, h = settings.height;
   Image img(w, h);
   img.depth.assign(std::size_t(w) * h, std::numeric_limits<float>::infinity());
-  const glm::dvec4 bg = job.settings.background;
+  const glm::dvec4 bg = settings.background;
   std::atomic<int> nextRow{0};
   std::atomic<std::uint64_t> samples{0};
   auto worker = [&] {
     std::uint64_t local = 0;
     for (int y = nextRow++; y < h; y = nextRow++) {
       for (int x = 0; x < w; ++x) {
-        const RayResult r = trace(job, prep, cameraRay(job.camera, x, y, w, h));
+        const RayResult r = traceRay(cameraRay(camera, x, y, w, h));
         const double a = r.rgba.a;
         img.at(x, y) = glm::vec4(glm::dvec3(r.rgba) + (1.0 - a) * glm::dvec3(bg),
                                  a + (1.0 - a) * bg.a);
@@ -218,6 +191,13 @@ Image renderReference(const RenderJob& job, ReferenceStats* stats, int threads) 
   for (auto& t : pool) t.join();
   if (stats) stats->samples = samples;
   return img;
+}
+
+Image renderReference(const RenderJob& job, ReferenceStats* stats, int threads) {
+  const Prepared prep = prepare(job);
+  return renderRays(
+      job.camera, job.settings, [&](const Ray& ray) { return trace(job, prep, ray); }, stats,
+      threads);
 }
 
 }  // namespace easel

@@ -2,6 +2,7 @@
 // The CPU reference raycaster: the image model of renderer/render_job.h in double precision,
 // with no empty-space skipping. It is the ground truth the GPU raycaster is tested against.
 #include <cstdint>
+#include <functional>
 
 #include "data/image.h"
 #include "renderer/render_job.h"
@@ -24,5 +25,11 @@ struct RayResult {
   std::uint64_t samples = 0;
 };
 RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay);
+
+// The pixel loop every CPU reference shares: each pixel's ray through `traceRay`, then the
+// background, on up to `threads` workers (0: hardware concurrency), rows handed out in order.
+Image renderRays(const Camera& camera, const RenderSettings& settings,
+                 const std::function<RayResult(const Ray&)>& traceRay, ReferenceStats* stats,
+                 int threads);
 
 }  // namespace easel

@@ -18,6 +18,10 @@ namespace easel::shader {
 // `name` and the driver log mapped to file(line) by mapLog().
 gl::Program compileCompute(const AssembledSource& source, const std::string& name);
 
+// Compiles and links a vertex + fragment program, errors as compileCompute's.
+gl::Program compileGraphics(const AssembledSource& vertex, const AssembledSource& fragment,
+                            const std::string& name);
+
 // assemble() from defaultShaderDir() + compileCompute(), named after the entry file.
 gl::Program buildCompute(const std::string& entryFile,
                          const std::map<std::string, std::string>& defines = {});

@@ -40,10 +40,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "raycast/skip.glsl"
 #endif
 
-layout(rgba32f, binding = 0) uniform writeonly image2D outColor;
-layout(r32f, binding = 1) uniform writeonly image2D outDepth;
-// Reconstructed samples, summed over the frame: proves what empty-space skipping saves.
-layout(std430, binding = 3) buffer Counters { uint sampleCount; };
+#include "common/frame_output.glsl"
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
@@ -152,8 +149,5 @@ void main() {
       if (alpha >= P.march.z) break;
     }
   }
-  atomicAdd(sampleCount, samples);
-  vec4 bg = P.background;
-  imageStore(outColor, px, vec4(colour + (1.0 - alpha) * bg.rgb, alpha + (1.0 - alpha) * bg.a));
-  imageStore(outDepth, px, vec4(depth));
+  writePixel(px, colour, alpha, depth, samples);
 }

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -295,12 +296,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"budget exceeded",
                  "render phantom:torso --gpu-budget 1 -o " + scratch("budget.png").string(),
                  "budget"},
-        BadInput{"several volumes",
+        BadInput{"several volumes analytic",
                  "render " +
                      writeFile("two.json", R"({"version": 1, "volumes": [{"phantom": "torso"},
                                                 {"phantom": "vessels"}]})") +
-                     " -o /tmp/x.png",
-                 "single-volume"},
+                     " --tf-eval analytic -o /tmp/x.png",
+                 "analytic evaluation is single-volume only"},
         BadInput{"output over the input",
                  "render " + writeFile("in.json", R"({"version": 1, "volumes": [{"phantom": "torso"}]})") +
                      " -o " + scratch("in.json").string(),
@@ -338,6 +339,69 @@ INSTANTIATE_TEST_SUITE_P(
         if (ch == ' ') ch = '_';
       return n;
     });
+
+}  // namespace
+}  // namespace easel
+
+namespace easel {
+namespace {
+
+std::string fusedScene() { return (test::sourceRoot() / "scenes/fused-phantoms.json").string(); }
+
+TEST(CliFusion, FusedSceneRendersInEveryModeAndMatchesTheReference) {
+  std::map<std::string, Image> images;
+  for (const std::string mode : {"bsp", "brute-force", "image", "reference"}) {
+    const auto out = scratch("fused-" + mode + ".png");
+    const std::string how = mode == "reference" ? "--reference" : "--fusion " + mode;
+    const CliRun r = easel("render " + fusedScene() + " --size 48x48 -o " + out.string() + " " + how);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    images[mode] = readImage(out);
+  }
+  EXPECT_LE(compareImages(images["bsp"], images["reference"]).maxError, 1.0 / 255.0);
+  EXPECT_LE(compareImages(images["brute-force"], images["reference"]).maxError, 1.0 / 255.0);
+  const CliRun r = easel("render " + fusedScene() + " --size 32x32 --explain -o " +
+                         scratch("fused-explain.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("fused-trilinear-2v-m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("#define FUSION_COMBO_0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("BSP: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("visible index box"), std::string::npos) << r.output;
+  EXPECT_NE(easel("render " + fusedScene() + " --fusion nope -o x.png").exitCode, 0);
+}
+
+TEST(CliFusion, OpaqueMeshesFromFilesAndTranslucentOnesRefused) {
+  const auto obj = scratch("plate.obj");
+  std::ofstream(obj) << "v -40 -60 -40\nv 40 -60 -40\nv 40 -60 40\nv -40 -60 40\nf 1 2 3\nf 1 3 4\n";
+  auto scene = [&](double alpha) {
+    const auto p = scratch("mesh-scene-" + std::to_string(int(alpha * 10)) + ".json");
+    std::ofstream(p) << R"({"version": 1, "volumes": [
+      {"phantom": "torso", "dims": [32, 32, 32], "spacing": [6, 6, 6]},
+      {"phantom": "vessels", "dims": [32, 32, 32], "spacing": [1, 1, 1], "weight": 0.5}],
+      "meshes": [{"file": ")" << obj.string() << R"(", "color": [0.2, 0.8, 0.3, )" << alpha
+                     << "]}]}";
+    return p.string();
+  };
+  CliRun r = easel("render " + scene(1.0) + " --size 32x32 -o " + scratch("mesh.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("-meshes"), std::string::npos) << r.output;
+  r = easel("render " + scene(0.5) + " --size 32x32 -o " + scratch("mesh-t.png").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("/meshes/0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("translucent"), std::string::npos) << r.output;
+}
+
+TEST(CliFusion, ViewerShowsFusedScenes) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const auto shot = scratch("fused-view.png"), headless = scratch("fused-headless.png");
+  const std::string cmd = std::string("xvfb-run -a -s '-screen 0 640x480x24' ") + EASEL_EXE +
+                          " view " + fusedScene() + " --size 48x48 --screenshot " + shot.string() +
+                          " --exit > " + scratch("fused-view.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << scratch("fused-view.log");
+  const CliRun h = easel("render " + fusedScene() + " --size 48x48 -o " + headless.string());
+  ASSERT_EQ(h.exitCode, 0) << h.output;
+  EXPECT_LE(compareImages(readImage(shot), readImage(headless)).maxError, 1.0 / 255.0);
+}
 
 }  // namespace
 }  // namespace easel

@@ -11,6 +11,8 @@ add_test(NAME bench_smoke_raycast
 set_tests_properties(bench_smoke_raycast PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/fusion.cmake)
+
 add_executable(easel_bench_tf tf_bench.cpp)
 target_link_libraries(easel_bench_tf PRIVATE easel_renderer easel_data easel_tf
   CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -18,3 +20,11 @@ easel_warnings(easel_bench_tf)
 add_test(NAME bench_smoke_tf COMMAND easel_bench_tf --smoke)
 set_tests_properties(bench_smoke_tf PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+# BSP of the fused volumes' boxes: build time and size for 2-16 boxes (GL-free).
+add_executable(easel_bench_bsp bsp_bench.cpp)
+target_link_libraries(easel_bench_bsp PRIVATE easel_fusion_bsp CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_bsp)
+add_test(NAME bench_smoke_bsp COMMAND easel_bench_bsp --smoke)
+set_tests_properties(bench_smoke_bsp PROPERTIES LABELS "bench-smoke" TIMEOUT 300)

@@ -1,5 +1,6 @@
 #include "tests/bench/peer_vtk.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -15,11 +16,20 @@ namespace easel::bench {
 
 namespace {
 
-nlohmann::json specFor(const RenderJob& job, const std::string& raw) {
-  const Volume& v = *job.volume;
+// One entry of the spec's volume: the voxels at `raw`, their frame and rescale.
+nlohmann::json volumeSpec(const Volume& v, const std::string& raw) {
   nlohmann::json m = nlohmann::json::array();
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m.push_back(v.voxelToWorld[c][r]);  // row-major
+  const auto& d = v.dims();
+  return {{"raw", raw},
+          {"dims", {d[0], d[1], d[2]}},
+          {"type", voxelTypeName(v.type())},
+          {"voxel_to_world", m},
+          {"rescale", {v.rescaleSlope, v.rescaleIntercept}}};
+}
+
+nlohmann::json transferFunctionSpec(const RenderJob& job) {
   nlohmann::json points = nlohmann::json::array();
   // The peer gets the table Easel samples, entry by entry, so both interpolate the same
   // piecewise-linear function (widgets have no VTK equivalent).
@@ -29,18 +39,14 @@ nlohmann::json specFor(const RenderJob& job, const std::string& raw) {
     const glm::vec4& e = lut.rgba[i];
     points.push_back({lut.lo + (lut.hi - lut.lo) * double(i) / double(n - 1), e.r, e.g, e.b, e.a});
   }
-  const auto& d = v.dims();
+  return {{"points", points}, {"opacity_unit_distance", job.opacityUnitDistance}};
+}
+
+// The keys all volumes of a frame share: camera, size, step, shading, background, kernel.
+nlohmann::json viewSpec(const RenderJob& job) {
   const Camera& cam = job.camera;
   const ShadingParams& sp = job.shadingParams;
   return {
-      {"volume",
-       {{"raw", raw},
-        {"dims", {d[0], d[1], d[2]}},
-        {"type", voxelTypeName(v.type())},
-        {"voxel_to_world", m},
-        {"rescale", {v.rescaleSlope, v.rescaleIntercept}}}},
-      {"transfer_function",
-       {{"points", points}, {"opacity_unit_distance", job.opacityUnitDistance}}},
       {"camera",
        {{"eye", {cam.eye.x, cam.eye.y, cam.eye.z}},
         {"target", {cam.target.x, cam.target.y, cam.target.z}},
@@ -59,28 +65,27 @@ nlohmann::json specFor(const RenderJob& job, const std::string& raw) {
       {"interpolation", job.settings.kernel == Kernel::Nearest ? "nearest" : "linear"}};
 }
 
-}  // namespace
+nlohmann::json specFor(const RenderJob& job, const std::string& raw) {
+  nlohmann::json spec = viewSpec(job);
+  spec["volume"] = volumeSpec(*job.volume, raw);
+  spec["transfer_function"] = transferFunctionSpec(job);
+  return spec;
+}
 
-PeerResult runVtkPeer(const RenderJob& job,
-                      const std::filesystem::path& workDir, const std::string& name, int frames,
-                      int warmup) {
+void writeRaw(const Volume& v, const std::filesystem::path& path) {
+  std::ofstream f(path, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.byteSize()));
+}
+
+// Runs the peer on a spec already written to workDir/name.spec.json, removes `raws`, and reads
+// back its result.
+PeerResult runPeerScript(const std::filesystem::path& workDir, const std::string& name,
+                         const std::vector<std::filesystem::path>& raws, int frames, int warmup) {
   PeerResult r;
-  if (job.camera.orthographic) {
-    r.error = "the VTK peer spec has no orthographic camera";
-    return r;
-  }
-  std::filesystem::create_directories(workDir);
-  const std::filesystem::path raw = workDir / (name + ".raw");
   const std::filesystem::path spec = workDir / (name + ".spec.json");
   const std::filesystem::path out = workDir / (name + ".vtk.json");
   const std::filesystem::path png = workDir / (name + ".vtk.png");
   const std::filesystem::path log = workDir / (name + ".vtk.log");
-  {
-    std::ofstream f(raw, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(job.volume->data()),
-            std::streamsize(job.volume->byteSize()));
-    std::ofstream(spec) << specFor(job, raw.string()).dump(1);
-  }
   std::ostringstream cmd;
   cmd << "xvfb-run -a /usr/bin/python3 '"
       << (test::sourceRoot() / "tests/peers/vtk_raycast.py").string() << "'"
@@ -88,7 +93,7 @@ PeerResult runVtkPeer(const RenderJob& job,
       << png.string() << "' --frames " << frames << " --warmup " << warmup << " > '"
       << log.string() << "' 2>&1";
   const int rc = std::system(cmd.str().c_str());
-  std::filesystem::remove(raw);
+  for (const auto& raw : raws) std::filesystem::remove(raw);
   if (rc != 0) {
     std::ifstream l(log);
     std::stringstream s;
@@ -104,6 +109,91 @@ PeerResult runVtkPeer(const RenderJob& job,
   r.image = readImage(png);
   r.ran = true;
   return r;
+}
+
+// Why job k cannot share the peer's frame with job 0, or "" when it can.
+std::string frameMismatch(const RenderJob& first, const RenderJob& job, std::size_t k) {
+  const std::string which = "job " + std::to_string(k) + " ";
+  const Camera& a = first.camera;
+  const Camera& b = job.camera;
+  if (a.eye != b.eye || a.target != b.target || a.up != b.up || a.fovYDegrees != b.fovYDegrees ||
+      a.orthographic != b.orthographic)
+    return which + "has a different camera from job 0";
+  const RenderSettings& s = first.settings;
+  const RenderSettings& t = job.settings;
+  if (s.width != t.width || s.height != t.height)
+    return which + "has a different image size from job 0";
+  if (s.background != t.background) return which + "has a different background from job 0";
+  if (s.kernel != t.kernel) return which + "has a different kernel from job 0";
+  if (s.shading != t.shading) return which + "has a different shading setting from job 0";
+  // The peer has one sample distance for all volumes (VTK marches the multi-volume's bounding
+  // box on one lattice), so the world steps must agree, not the relative steps.
+  if (std::abs(first.worldStep() - job.worldStep()) > 1e-9 * first.worldStep())
+    return which + "has world step " + std::to_string(job.worldStep()) + " mm, job 0 has " +
+           std::to_string(first.worldStep()) + " mm";
+  return "";
+}
+
+}  // namespace
+
+PeerResult runVtkPeer(const RenderJob& job,
+                      const std::filesystem::path& workDir, const std::string& name, int frames,
+                      int warmup) {
+  PeerResult r;
+  if (job.camera.orthographic) {
+    r.error = "the VTK peer spec has no orthographic camera";
+    return r;
+  }
+  std::filesystem::create_directories(workDir);
+  const std::filesystem::path raw = workDir / (name + ".raw");
+  writeRaw(*job.volume, raw);
+  std::ofstream(workDir / (name + ".spec.json")) << specFor(job, raw.string()).dump(1);
+  return runPeerScript(workDir, name, {raw}, frames, warmup);
+}
+
+PeerResult runVtkMultiPeer(const std::vector<const RenderJob*>& jobs,
+                           const std::filesystem::path& workDir, const std::string& name,
+                           int frames, int warmup) {
+  PeerResult r;
+  if (jobs.size() < 2) {
+    r.error = "the VTK multi-volume peer needs at least 2 jobs, got " +
+              std::to_string(jobs.size()) + " (use runVtkPeer for one)";
+    return r;
+  }
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    if (!jobs[k] || !jobs[k]->volume) {
+      r.error = "job " + std::to_string(k) + " has no volume";
+      return r;
+    }
+    r.error = frameMismatch(*jobs[0], *jobs[k], k);
+    if (!r.error.empty()) return r;
+  }
+  const RenderJob& view = *jobs[0];
+  if (view.camera.orthographic) {
+    r.error = "the VTK peer spec has no orthographic camera";
+    return r;
+  }
+  if (view.settings.shading) {
+    // vtk_raycast.py refuses it too; saying so here avoids writing the volumes for nothing.
+    r.error = "the VTK multi-volume peer renders unshaded only: VTK 9.1's multi-volume lighting "
+              "mixes coordinate frames (tests/peers/README.md, \"Multi-volume specs\")";
+    return r;
+  }
+  std::filesystem::create_directories(workDir);
+  nlohmann::json spec = viewSpec(view);
+  nlohmann::json volumes = nlohmann::json::array();
+  std::vector<std::filesystem::path> raws;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const std::filesystem::path raw = workDir / (name + ".vol" + std::to_string(k) + ".raw");
+    writeRaw(*jobs[k]->volume, raw);
+    raws.push_back(raw);
+    nlohmann::json entry = volumeSpec(*jobs[k]->volume, raw.string());
+    entry["transfer_function"] = transferFunctionSpec(*jobs[k]);
+    volumes.push_back(std::move(entry));
+  }
+  spec["volumes"] = std::move(volumes);
+  std::ofstream(workDir / (name + ".spec.json")) << spec.dump(1);
+  return runPeerScript(workDir, name, raws, frames, warmup);
 }
 
 }  // namespace easel::bench

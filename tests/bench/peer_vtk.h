@@ -3,6 +3,7 @@
 // Easel render job, and reads back its timing and image.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "data/image.h"
 #include "renderer/render_job.h"
@@ -22,5 +23,15 @@ struct PeerResult {
 PeerResult runVtkPeer(const RenderJob& job,
                       const std::filesystem::path& workDir, const std::string& name, int frames,
                       int warmup);
+
+// Several volumes in one frame through VTK's vtkMultiVolume. Every job must have the same
+// camera, size, background, kernel, shading and worldStep(); each job's volume, voxelToWorld,
+// lut and opacityUnitDistance give one entry of the spec's "volumes", in order (the order is
+// VTK's compositing order where volumes overlap). Shading is refused: VTK 9.1 cannot light
+// several volumes correctly (tests/peers/README.md, "Multi-volume specs"). A precondition
+// that fails comes back in PeerResult::error, with ran false.
+PeerResult runVtkMultiPeer(const std::vector<const RenderJob*>& jobs,
+                           const std::filesystem::path& workDir, const std::string& name,
+                           int frames, int warmup);
 
 }  // namespace easel::bench

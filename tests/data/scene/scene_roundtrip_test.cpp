@@ -66,11 +66,21 @@ TEST(SceneRoundTrip, SceneBuiltInCodeSurvives) {
   v.transferFunction = "t";
   v.transform[3] = glm::dvec4(1.5, -2.5, 3.25, 1.0);
   s.volumes.push_back(v);
+  v.visible = false;  // fused scenes: a hidden second volume and a weighted third
+  s.volumes.push_back(v);
+  v.visible = true;
+  v.weight = 0.25;
+  s.volumes.push_back(v);
   s.transferFunctions["t"] =
       inlineSpec(TransferFunction({{100.0, {1, 0, 0, 0}}, {450.0, {1, 1, 1, 1}}}, "t"));
   s.render.kernel = Kernel::TricubicBSpline;
   const Scene back = parseScene(sceneToJson(s), "code.json");
   EXPECT_EQ(sceneDifference(s, back), "");
+  EXPECT_FALSE(back.volumes[1].visible);
+  EXPECT_EQ(back.volumes[2].weight, 0.25);
+  Scene heavier = back;
+  heavier.volumes[2].weight = 0.5;
+  EXPECT_EQ(sceneDifference(back, heavier), "volumes[2].weight");
 }
 
 TEST(SceneRoundTrip, BaseDirectoryRewritesRelativePaths) {

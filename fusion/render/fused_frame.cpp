@@ -1,0 +1,76 @@
+#include "fusion/render/fused_frame.h"
+
+#include <algorithm>
+
+#include "data/error.h"
+#include "data/io/load_volume.h"
+#include "renderer/frame_setup.h"
+
+namespace easel {
+
+bool needsFusion(const Scene& scene) {
+  const auto visible = std::count_if(scene.volumes.begin(), scene.volumes.end(),
+                                     [](const VolumeEntry& v) { return v.visible; });
+  return visible > 1 || !scene.meshes.empty();
+}
+
+Camera defaultFusedCamera(const FusedJob& job) {
+  Bounds all{glm::dvec3(std::numeric_limits<double>::infinity()),
+             glm::dvec3(-std::numeric_limits<double>::infinity())};
+  for (const FusedVolume& v : job.volumes) {
+    const Bounds b = v.volume->worldBounds();
+    all.min = glm::min(all.min, b.min);
+    all.max = glm::max(all.max, b.max);
+  }
+  for (const OpaqueMesh& m : job.meshes)
+    for (const glm::vec3& p : m.mesh->positions) {
+      all.min = glm::min(all.min, glm::dvec3(p));
+      all.max = glm::max(all.max, glm::dvec3(p));
+    }
+  // LPS: the patient's front is -y; look towards +y with the head (+z) up, as defaultCamera().
+  return Camera::framing(all, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, 30.0);
+}
+
+FusedFrame prepareFusedFrame(const Scene& scene) {
+  FusedFrame f;
+  f.scene = scene;
+  f.job.settings = scene.render;
+  for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
+    const VolumeEntry& e = scene.volumes[i];
+    if (!e.visible) continue;
+    f.volumes.push_back(std::make_unique<Volume>(loadSceneVolume(e)));
+    FusedVolume fv;
+    fv.volume = f.volumes.back().get();
+    fv.weight = e.weight;
+    const std::string file = !e.phantom.empty() ? "phantom:" + e.phantom : e.file;
+    fv.name = (e.where.empty() ? "volumes[" + std::to_string(i) + "]" : e.where) + " (" +
+              file + ")";
+    f.job.volumes.push_back(std::move(fv));
+    setTransferFunction(f.job, int(f.job.volumes.size()) - 1,
+                        resolveTransferFunction(scene, e, *f.volumes.back()));
+  }
+  if (f.job.volumes.empty())
+    throw Error(scene.path + ": every volume of the scene is hidden (\"visible\": false); "
+                             "nothing to render");
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    const MeshEntry& e = scene.meshes[i];
+    const std::string where = e.where.empty() ? "meshes[" + std::to_string(i) + "]" : e.where;
+    if (e.color.a < 1.0)
+      throw Error(where + ": the mesh is translucent (colour alpha " + std::to_string(e.color.a) +
+                  "); fused rendering draws opaque meshes only, translucent ones need the "
+                  "hybrid A-buffer renderer (not in this build yet): set alpha to 1");
+    auto mesh = std::make_unique<Mesh>(loadMesh(e.file));
+    for (glm::vec3& p : mesh->positions) p = glm::vec3(e.transform * glm::dvec4(glm::dvec3(p), 1.0));
+    OpaqueMesh om;
+    om.mesh = mesh.get();
+    om.colour = glm::dvec3(e.color);
+    om.name = where + " (" + e.file + ")";
+    f.meshes.push_back(std::move(mesh));
+    f.job.meshes.push_back(om);
+  }
+  f.job.camera = scene.camera ? *scene.camera : defaultFusedCamera(f.job);
+  f.job.checkSupported();
+  return f;
+}
+
+}  // namespace easel
