@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -370,7 +371,7 @@ void BspTree::prune() {
   }
 }
 
-std::vector<int> BspTree::frontToBack(const glm::dvec3& eye) const {
+std::vector<int> BspTree::order(const std::function<bool(const Plane&)>& frontFirst) const {
   std::vector<int> order;
   order.reserve(regions_.size());
   if (nodes_.empty()) return order;
@@ -382,37 +383,24 @@ std::vector<int> BspTree::frontToBack(const glm::dvec3& eye) const {
       order.push_back(nd.region);
       continue;
     }
-    // The eye's own side first: no ray from the eye can reach the far side and then come back.
-    const bool eyeInFront = nd.plane.signedDistance(eye) > 0.0;
-    const int nearChild = eyeInFront ? nd.front : nd.back;
-    const int farChild = eyeInFront ? nd.back : nd.front;
+    const bool front = frontFirst(nd.plane);
+    const int nearChild = front ? nd.front : nd.back;
+    const int farChild = front ? nd.back : nd.front;
     if (farChild >= 0) stack.push_back(farChild);
     if (nearChild >= 0) stack.push_back(nearChild);
   }
   return order;
 }
 
+std::vector<int> BspTree::frontToBack(const glm::dvec3& eye) const {
+  // The eye's own side first: no ray from the eye can reach the far side and then come back.
+  return order([&](const Plane& p) { return p.signedDistance(eye) > 0.0; });
+}
+
 std::vector<int> BspTree::frontToBackOrthographic(const glm::dvec3& viewDir) const {
-  std::vector<int> order;
-  order.reserve(regions_.size());
-  if (nodes_.empty()) return order;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const Node& nd = nodes_[stack.back()];
-    stack.pop_back();
-    if (nd.region >= 0) {
-      order.push_back(nd.region);
-      continue;
-    }
-    // Rays along viewDir with dot(normal, viewDir) > 0 cross from the back (negative) side to the
-    // front; rays parallel to the plane never cross it, so either order is right for them.
-    const bool backFirst = glm::dot(nd.plane.normal, viewDir) > 0.0;
-    const int nearChild = backFirst ? nd.back : nd.front;
-    const int farChild = backFirst ? nd.front : nd.back;
-    if (farChild >= 0) stack.push_back(farChild);
-    if (nearChild >= 0) stack.push_back(nearChild);
-  }
-  return order;
+  // Rays along viewDir with dot(normal, viewDir) > 0 cross from the back (negative) side to the
+  // front; rays parallel to the plane never cross it, so either order is right for them.
+  return order([&](const Plane& p) { return !(glm::dot(p.normal, viewDir) > 0.0); });
 }
 
 VolumeMask BspTree::containing(const glm::dvec3& p) const {

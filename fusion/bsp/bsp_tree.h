@@ -10,6 +10,7 @@
 // Traversal: the leaves in front-to-back order from an eye point (perspective) or along a view
 // direction (orthographic).
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -50,6 +51,10 @@ class BspTree {
   VolumeMask containing(const glm::dvec3& p) const;
 
  private:
+  // The leaves in the order the traversal visits them, taking a node's front (positive) child
+  // first where frontFirst(its plane) holds.
+  std::vector<int> order(const std::function<bool(const Plane&)>& frontFirst) const;
+
   struct Node {
     Plane plane;        // interior nodes
     std::int32_t front = -1;  // child on the positive side (signedDistance > 0), -1: none

@@ -237,11 +237,7 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   }
 
   FusedParams p{};
-  const CameraRays rays = cameraRays(job.camera, s.width, s.height);
-  p.eye = rays.eye;
-  p.camRight = rays.right;
-  p.camUp = rays.up;
-  p.camForward = rays.forward;
+  setCameraRays(p, job.camera, s.width, s.height);
   p.background = glm::vec4(s.background);
   p.march = glm::vec4(float(dt), float(s.earlyTermination), 0.0f,
                       job.camera.orthographic ? 1.0f : 0.0f);

@@ -22,6 +22,15 @@ struct CameraRays {
   glm::vec4 forward;
 };
 CameraRays cameraRays(const Camera& camera, int width, int height);
+// Fills the camera members every raycast parameter block has (eye, camRight, camUp, camForward).
+template <class Params>
+void setCameraRays(Params& p, const Camera& camera, int width, int height) {
+  const CameraRays r = cameraRays(camera, width, height);
+  p.eye = r.eye;
+  p.camRight = r.right;
+  p.camUp = r.up;
+  p.camForward = r.forward;
+}
 
 class FrameOutput {
  public:

@@ -109,11 +109,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   const glm::dmat4 worldToIndex = glm::inverse(vol.voxelToWorld);
   p.worldToIndex = glm::mat4(worldToIndex);
   p.gradientToWorld = glm::mat4(glm::dmat4(glm::transpose(glm::dmat3(worldToIndex))));
-  const CameraRays rays = cameraRays(job.camera, s.width, s.height);
-  p.eye = rays.eye;
-  p.camRight = rays.right;
-  p.camUp = rays.up;
-  p.camForward = rays.forward;
+  setCameraRays(p, job.camera, s.width, s.height);
   p.background = glm::vec4(s.background);
   tf_.prepare(job, key, p);
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);

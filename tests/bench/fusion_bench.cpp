@@ -28,6 +28,7 @@
 #include "fusion/render/fused_reference.h"
 #include "fusion/render/image_intermix.h"
 #include "renderer/gl/context.h"
+#include "tests/bench/bench_options.h"
 #include "tests/bench/peer_vtk.h"
 #include "tests/support/data_root.h"
 
@@ -137,23 +138,14 @@ void addError(nlohmann::json& row, const std::string& who, const Image& img, con
 
 int run(int argc, char** argv) {
   CLI::App app{"Easel fused multi-volume benchmark against brute force and VTK 9.1"};
-  int size = 512, frames = 5, warmup = 1;
-  bool smoke = false, noPeer = false;
-  std::string casesArg = "phantoms,stroke";
-  std::string workDir = (std::filesystem::temp_directory_path() / "easel-bench-fusion").string();
-  app.add_option("--size", size, "Image width and height");
-  app.add_option("--frames", frames, "Timed frames per renderer");
-  app.add_option("--warmup", warmup, "Untimed frames first (shader compilation, uploads)");
-  app.add_option("--cases", casesArg, "Comma-separated: phantoms, stroke");
-  app.add_option("--work-dir", workDir, "Where peer specs, images and logs go");
-  app.add_flag("--smoke", smoke, "One tiny frame of each case (CI's bench-smoke)");
-  app.add_flag("--no-peer", noPeer, "Skip the VTK peer");
+  BenchOptions o;
+  addBenchOptions(app, o, "phantoms,stroke", "phantoms, stroke", "easel-bench-fusion");
   CLI11_PARSE(app, argc, argv);
-  if (smoke) {
-    size = 48;
-    frames = 1;
-    warmup = 1;
-  }
+  applySmoke(o);
+  const int size = o.size, frames = o.frames, warmup = o.warmup;
+  const bool smoke = o.smoke, noPeer = o.noPeer;
+  const std::string& workDir = o.workDir;
+  const std::string& casesArg = o.cases;
   auto ctx = gl::createHeadlessContext();
   const char* threads = std::getenv("LP_NUM_THREADS");
   std::fprintf(stderr, "device: %s, LP_NUM_THREADS=%s\n", ctx->description().c_str(),

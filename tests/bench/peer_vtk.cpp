@@ -147,7 +147,9 @@ PeerResult runVtkPeer(const RenderJob& job,
   std::filesystem::create_directories(workDir);
   const std::filesystem::path raw = workDir / (name + ".raw");
   writeRaw(*job.volume, raw);
-  std::ofstream(workDir / (name + ".spec.json")) << specFor(job, raw.string()).dump(1);
+  // Absolute: the peer resolves relative raw paths against the spec's folder.
+  std::ofstream(workDir / (name + ".spec.json"))
+      << specFor(job, std::filesystem::absolute(raw).string()).dump(1);
   return runPeerScript(workDir, name, {raw}, frames, warmup);
 }
 
@@ -187,7 +189,8 @@ PeerResult runVtkMultiPeer(const std::vector<const RenderJob*>& jobs,
     const std::filesystem::path raw = workDir / (name + ".vol" + std::to_string(k) + ".raw");
     writeRaw(*jobs[k]->volume, raw);
     raws.push_back(raw);
-    nlohmann::json entry = volumeSpec(*jobs[k]->volume, raw.string());
+    nlohmann::json entry =
+        volumeSpec(*jobs[k]->volume, std::filesystem::absolute(raw).string());
     entry["transfer_function"] = transferFunctionSpec(*jobs[k]);
     volumes.push_back(std::move(entry));
   }

@@ -23,6 +23,7 @@
 #include "renderer/gl/context.h"
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
+#include "tests/bench/bench_options.h"
 #include "tests/bench/peer_vtk.h"
 #include "tests/support/data_root.h"
 
@@ -49,24 +50,16 @@ const std::vector<Case>& allCases() {
 
 int run(int argc, char** argv) {
   CLI::App app{"Easel raycasting benchmark against VTK 9.1"};
-  int size = 512, frames = 5, warmup = 1;
-  bool smoke = false, noPeer = false, noSkip = false;
-  std::string casesArg = "bonsai,cta";
-  std::string workDir = (std::filesystem::temp_directory_path() / "easel-bench").string();
-  app.add_option("--size", size, "Image width and height");
-  app.add_option("--frames", frames, "Timed frames per renderer");
-  app.add_option("--warmup", warmup, "Untimed frames first");
-  app.add_option("--cases", casesArg, "Comma-separated: bonsai, cta, phantom");
-  app.add_option("--work-dir", workDir, "Where specs, peer images and logs go");
-  app.add_flag("--smoke", smoke, "One tiny frame of each case (CI's bench-smoke)");
-  app.add_flag("--no-peer", noPeer, "Skip the VTK peer");
+  BenchOptions o;
+  addBenchOptions(app, o, "bonsai,cta", "bonsai, cta, phantom", "easel-bench");
+  bool noSkip = false;
   app.add_flag("--no-skip", noSkip, "Time Easel without empty-space skipping");
   CLI11_PARSE(app, argc, argv);
-  if (smoke) {
-    size = 48;
-    frames = 1;
-    warmup = 1;
-  }
+  applySmoke(o);
+  const int size = o.size, frames = o.frames, warmup = o.warmup;
+  const bool smoke = o.smoke, noPeer = o.noPeer;
+  const std::string& workDir = o.workDir;
+  const std::string& casesArg = o.cases;
 
   auto ctx = gl::createHeadlessContext();
   GpuRaycaster gpu;
