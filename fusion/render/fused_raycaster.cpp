@@ -217,8 +217,9 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   writeBuffer(volumesBuffer_, records.data(), records.size() * sizeof(FusedVolumeRecord),
               "fused volume records");
   if (!tables_ || tables != tablesContents_) {
-    if (!tables_ || tables.size() != tablesContents_.size()) {
+    if (!tables_ || tablesSize_ != glm::ivec2(tableSize, n)) {
       tables_ = gl::Texture();
+      tablesSize_ = glm::ivec2(tableSize, n);
       tables_ = gl::Texture::create2D(GL_RGBA32F, tableSize, n, tables.size() * 16,
                                       "fused TF tables (" + std::to_string(n) + " x " +
                                           std::to_string(tableSize) + ")");

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "data/image.h"
 #include "fusion/bsp/bsp_tree.h"
 #include "fusion/render/fused_job.h"
@@ -75,6 +77,7 @@ class FusedRaycaster {
   std::unique_ptr<MeshPass> meshPass_;
   gl::Texture tables_;
   std::vector<glm::vec4> tablesContents_;
+  glm::ivec2 tablesSize_{0, 0};  // entries per table, tables
   gl::Buffer params_, volumesBuffer_, regionsBuffer_, planesBuffer_;
   gl::Buffer tileOffsetsBuffer_, tileEntriesBuffer_;
   FrameOutput output_{"fused"};

@@ -148,6 +148,18 @@ TEST_F(FusedGpu, TreeIsRebuiltOnlyWhenABoxChanges) {
   EXPECT_EQ(st.visibleVolumes, 1);
 }
 
+TEST_F(FusedGpu, OneRaycasterFollowsChangesOfVolumeCountAndTableSize) {
+  FusedScene s = test::overlappingBlobs(32);
+  FusedRaycaster reused;
+  reused.render(s.job);  // two tables of 256 entries
+  FusedJob one = s.job;
+  one.volumes.resize(1);
+  one.settings.tfTableSize = 512;  // one table of 512: the same number of entries
+  setTransferFunction(one, 0, one.volumes[0].tf);
+  FusedRaycaster fresh;
+  EXPECT_EQ(compareImages(reused.render(one), fresh.render(one)).maxError, 0.0);
+}
+
 TEST_F(FusedGpu, OnlyTheCombinationsPresentAreCompiled) {
   FusedScene s = test::overlappingBlobs(32);
   FusedRaycaster gpu;
