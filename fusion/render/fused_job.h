@@ -51,8 +51,8 @@ struct MeshShading {
   double diffuse = 0.75;
 };
 
-// The most volumes one fused frame samples: the textures of the shader (one unit each, plus the
-// TF tables and the mesh images) must fit GL's 16 guaranteed compute texture units... minus 3.
+// The most volumes one fused frame samples: one texture unit each, plus one for the TF tables and
+// two for the mesh images, within the 16 compute texture units every GL 4.5 implementation has.
 inline constexpr int kMaxFusedVolumes = 13;
 
 struct FusedJob {
