@@ -79,19 +79,14 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
   for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
 
   RenderResult r;
-  Image& image = r.image;
-  std::string& device = r.device;
-  double& ms = r.ms;
-  std::uint64_t& samples = r.samples;
-  std::string& variant = r.variant;
   if (o.reference) {
     ReferenceStats stats;
     const auto t0 = std::chrono::steady_clock::now();
-    image = renderReference(frame.job, &stats);
-    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    samples = stats.samples;
-    device = "CPU reference (double precision)";
-    variant = "reference";
+    r.image = renderReference(frame.job, &stats);
+    r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.samples = stats.samples;
+    r.device = "CPU reference (double precision)";
+    r.variant = "reference";
   } else {
     auto ctx = gl::createHeadlessContext(backendFromOptions(o.common));
     applyGpuBudget(o.common);
@@ -99,12 +94,12 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
     if (!o.dumpShaders.empty()) raycaster.setShaderDumpDir(o.dumpShaders);
     RaycastStats stats;
     const auto t0 = std::chrono::steady_clock::now();
-    image = raycaster.render(frame.job, &stats);
-    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    samples = stats.samples;
+    r.image = raycaster.render(frame.job, &stats);
+    r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.samples = stats.samples;
     r.dispatchMs = stats.dispatchMilliseconds;
-    device = ctx->description();
-    variant = stats.key.name();
+    r.device = ctx->description();
+    r.variant = stats.key.name();
     if (o.explain) {
       std::printf("shader key:  %s\n", stats.key.name().c_str());
       for (const auto& [name, value] : stats.key.defines())

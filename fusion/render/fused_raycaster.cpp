@@ -9,6 +9,7 @@
 #include "data/error.h"
 #include "fusion/render/fused_params.h"
 #include "fusion/render/region_tiles.h"
+#include "renderer/gl/context.h"
 #include "renderer/raycast/skip_grid.h"
 
 namespace easel {
@@ -56,12 +57,10 @@ void writeBuffer(gl::Buffer& buffer, const void* data, std::size_t bytes, const 
 }  // namespace
 
 FusedRaycaster::FusedRaycaster() {
-  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const std::string name = renderer ? renderer : "";
-  const bool software = name.find("llvmpipe") != std::string::npos ||
-                        name.find("softpipe") != std::string::npos ||
-                        name.find("SwiftShader") != std::string::npos;
-  maxSpecialised_ = software ? kSoftwareSpecialisedCombos : kMaxSpecialisedCombos;
+  const gl::Context* context = gl::currentContext();
+  if (!context) throw Error("the fused raycaster needs a current GL context");
+  maxSpecialised_ =
+      context->isSoftware() ? kSoftwareSpecialisedCombos : kMaxSpecialisedCombos;
   params_ = gl::Buffer::create(sizeof(FusedParams), nullptr, GL_DYNAMIC_STORAGE_BIT,
                                "fused raycast parameters (uniform block)");
 }
@@ -88,12 +87,13 @@ FusedRaycaster::VolumeUpload& FusedRaycaster::upload(const Volume& v) {
   return *slot;
 }
 
-bool FusedRaycaster::updateTree(const FusedJob& job, double* ms) {
+bool FusedRaycaster::updateTree(const FusedJob& job, const std::vector<TfLut>& tables,
+                                double* ms) {
   FusedBoxes boxes;
   for (int i = 0; i < int(job.volumes.size()); ++i) {
     const FusedVolume& v = job.volumes[std::size_t(i)];
     VolumeUpload& vu = *uploads_.at(v.volume);
-    const TfLut table = job.classificationTable(i);
+    const TfLut& table = tables[std::size_t(i)];
     if (vu.extentWeight != v.weight || vu.extentLo != table.lo || vu.extentHi != table.hi ||
         vu.extentTable != table.rgba) {
       vu.extent = visibleBox(*v.volume, vu.grid, table, v.weight);
@@ -115,6 +115,17 @@ bool FusedRaycaster::updateTree(const FusedJob& job, double* ms) {
   *ms = msSince(t0);
   boxes_ = std::move(boxes);
   treeBuilt_ = true;
+  // Each region's mask over volume indices, and its share of the work (its volume): what the
+  // shader key is made from, fixed until the next rebuild.
+  regionMasks_.clear();
+  regionShares_.clear();
+  for (const fusion::Region& r : tree_.regions()) {
+    std::uint32_t m = 0;
+    for (int b = 0; b < int(boxes_.volumeOf.size()); ++b)
+      if (r.mask & (fusion::VolumeMask(1) << b)) m |= 1u << boxes_.volumeOf[std::size_t(b)];
+    regionMasks_.push_back(m);
+    regionShares_.push_back(r.cell.volume());
+  }
   return true;
 }
 
@@ -137,27 +148,22 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   for (const FusedVolume& v : job.volumes) upload(*v.volume);
   std::erase_if(uploads_, [](const auto& e) { return !e.second->used; });
 
+  // Each volume's table for this step, used by the extents and uploaded below.
+  std::vector<TfLut> tables;
+  for (int i = 0; i < n; ++i) tables.push_back(job.classificationTable(i));
+
   FusedStats st;
-  st.bspRebuilt = updateTree(job, &st.bspMilliseconds);
+  st.bspRebuilt = updateTree(job, tables, &st.bspMilliseconds);
   st.regions = int(tree_.regions().size());
   st.visibleVolumes = int(boxes_.boxes.size());
 
-  // Regions in front-to-back order, their masks over volume indices.
+  // Regions in front-to-back order.
   std::vector<int> order = job.camera.orthographic
                                ? tree_.frontToBackOrthographic(cameraBasis(job.camera).forward)
                                : tree_.frontToBack(job.camera.eye);
-  std::vector<std::uint32_t> masks;
-  std::vector<double> shares;  // a region's work grows with its volume
-  for (const fusion::Region& r : tree_.regions()) {
-    std::uint32_t m = 0;
-    for (int b = 0; b < int(boxes_.volumeOf.size()); ++b)
-      if (r.mask & (fusion::VolumeMask(1) << b)) m |= 1u << boxes_.volumeOf[std::size_t(b)];
-    masks.push_back(m);
-    shares.push_back(r.cell.volume());
-  }
   std::map<std::uint32_t, std::uint32_t> caseOf;
-  FusedShaderKey key =
-      fusedShaderKey(s, n, !job.meshes.empty(), masks, shares, maxSpecialised_, &caseOf);
+  FusedShaderKey key = fusedShaderKey(s, n, !job.meshes.empty(), regionMasks_, regionShares_,
+                                      maxSpecialised_, &caseOf);
   if (mode == FusionMode::BruteForce) {
     key.bruteForce = true;
     key.combos.clear();
@@ -171,8 +177,9 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   if (mode == FusionMode::Bsp)
     for (int idx : order) {
       const fusion::Region& r = tree_.regions()[std::size_t(idx)];
-      FusedRegionRecord rec{caseOf.at(masks[std::size_t(idx)]), std::uint32_t(planes.size()),
-                            std::uint32_t(r.cell.planes.size()), masks[std::size_t(idx)]};
+      const std::uint32_t mask = regionMasks_[std::size_t(idx)];
+      FusedRegionRecord rec{caseOf.at(mask), std::uint32_t(planes.size()),
+                            std::uint32_t(r.cell.planes.size()), mask};
       for (const fusion::Plane& p : r.cell.planes)
         planes.push_back(glm::vec4(glm::vec3(p.normal), float(p.offset)));
       regions.push_back(rec);
@@ -191,17 +198,17 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
 
   // Per-volume records and TF tables (one row each, all settings.tfTableSize wide).
   const double dt = job.worldStep();
-  const int tableSize = int(job.volumes[0].lut.rgba.size());
+  const int tableSize = int(tables[0].rgba.size());
   std::vector<FusedVolumeRecord> records;
-  std::vector<glm::vec4> tables;
+  std::vector<glm::vec4> tableTexels;
   for (int i = 0; i < n; ++i) {
     const FusedVolume& fv = job.volumes[std::size_t(i)];
-    const TfLut t = job.classificationTable(i);
+    const TfLut& t = tables[std::size_t(i)];
     if (int(t.rgba.size()) != tableSize)
       throw Error(fv.name + ": its TF table has " + std::to_string(t.rgba.size()) +
                   " entries, the first volume's " + std::to_string(tableSize) +
                   "; fused tables must share one size");
-    tables.insert(tables.end(), t.rgba.begin(), t.rgba.end());
+    tableTexels.insert(tableTexels.end(), t.rgba.begin(), t.rgba.end());
     FusedVolumeRecord rec{};
     const glm::dmat4 w2i = glm::inverse(fv.volume->voxelToWorld);
     rec.worldToIndex = glm::mat4(w2i);
@@ -216,19 +223,20 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   }
   writeBuffer(volumesBuffer_, records.data(), records.size() * sizeof(FusedVolumeRecord),
               "fused volume records");
-  if (!tables_ || tables != tablesContents_) {
+  if (!tables_ || tableTexels != tablesContents_) {
     if (!tables_ || tablesSize_ != glm::ivec2(tableSize, n)) {
       tables_ = gl::Texture();
       tablesSize_ = glm::ivec2(tableSize, n);
-      tables_ = gl::Texture::create2D(GL_RGBA32F, tableSize, n, tables.size() * 16,
+      tables_ = gl::Texture::create2D(GL_RGBA32F, tableSize, n, tableTexels.size() * 16,
                                       "fused TF tables (" + std::to_string(n) + " x " +
                                           std::to_string(tableSize) + ")");
     }
-    glTextureSubImage2D(tables_.id(), 0, 0, 0, tableSize, n, GL_RGBA, GL_FLOAT, tables.data());
+    glTextureSubImage2D(tables_.id(), 0, 0, 0, tableSize, n, GL_RGBA, GL_FLOAT,
+                        tableTexels.data());
     glTextureParameteri(tables_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(tables_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl::checkError("uploading the fused TF tables");
-    tablesContents_ = std::move(tables);
+    tablesContents_ = std::move(tableTexels);
   }
 
   if (!job.meshes.empty()) {

@@ -66,14 +66,17 @@ class FusedRaycaster {
  private:
   struct VolumeUpload;
   VolumeUpload& upload(const Volume& v);
-  // Rebuilds the tree if the boxes differ from the last frame's; returns whether it did.
-  bool updateTree(const FusedJob& job, double* ms);
+  // Rebuilds the tree if the boxes (from each volume's table, `tables`) differ from the last
+  // frame's; returns whether it did.
+  bool updateTree(const FusedJob& job, const std::vector<TfLut>& tables, double* ms);
 
   std::map<const Volume*, std::unique_ptr<VolumeUpload>> uploads_;
   shader::ProgramCache<FusedShaderKey> programs_{"fusion/fused.comp.glsl"};
   FusedBoxes boxes_;
   fusion::BspTree tree_;
   bool treeBuilt_ = false;
+  std::vector<std::uint32_t> regionMasks_;  // per region of tree_: volume mask ...
+  std::vector<double> regionShares_;        // ... and cell volume
   std::unique_ptr<MeshPass> meshPass_;
   gl::Texture tables_;
   std::vector<glm::vec4> tablesContents_;

@@ -13,6 +13,7 @@
 
 #include "tf/classifiers.h"
 #include "tf/labels.h"
+#include "tests/tf/tf_test_util.h"
 
 namespace easel {
 namespace {
@@ -21,11 +22,8 @@ constexpr double kTol = 1e-12;
 
 Widget labelled(WidgetShape shape, std::array<double, 4> p, const std::string& label,
                 double opacity = 1.0, WidgetRole role = WidgetRole::Visual) {
-  Widget w;
-  w.shape = shape;
-  w.p = p;
+  Widget w = test::makeWidget(shape, p, {1, 1, 1}, opacity);
   w.label = label;
-  w.opacity = opacity;
   w.role = role;
   return w;
 }
