@@ -228,34 +228,41 @@ class TfReader {
   }
 
   void readOpacityPoints(const Json& j, const std::string& p, Widget* w) const {
-    if (!j.is_array() || j.empty())
-      f_.fail(p, "expected a non-empty array of [value, opacity], got " + describeJson(j));
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      const std::string pi = f_.at(p, i);
-      if (!j[i].is_array() || j[i].size() != 2)
-        f_.fail(pi, "expected [value, opacity], got " + describeJson(j[i]));
-      const double v = f_.number(j[i][0], f_.at(pi, 0), kValues);
-      if (!w->opacityPoints.empty() && v < w->opacityPoints.back().value)
-        f_.fail(f_.at(pi, 0), "values must not decrease (" + formatNumber(v) + " after " +
-                                  formatNumber(w->opacityPoints.back().value) + ")");
-      w->opacityPoints.push_back({v, f_.number(j[i][1], f_.at(pi, 1), kUnit)});
-    }
+    readPointRows(j, p, 2, "[value, opacity]",
+                  [&](const Json& row, const std::string& pi, double v) {
+                    w->opacityPoints.push_back({v, f_.number(row[1], f_.at(pi, 1), kUnit)});
+                  });
   }
 
   void readColourPoints(const Json& j, const std::string& p, Widget* w) const {
+    readPointRows(j, p, 4, "[value, r, g, b]",
+                  [&](const Json& row, const std::string& pi, double v) {
+                    glm::dvec3 c;
+                    for (std::size_t k = 0; k < 3; ++k)
+                      c[int(k)] = f_.number(row[k + 1], f_.at(pi, k + 1), kUnit);
+                    w->colourPoints.push_back({v, c});
+                  });
+  }
+
+  // A non-empty array of rows `shape` (`width` numbers, the value first), values not
+  // decreasing; `take(row, pointer, value)` reads the rest of each row.
+  template <class Take>
+  void readPointRows(const Json& j, const std::string& p, std::size_t width, const char* shape,
+                     Take take) const {
     if (!j.is_array() || j.empty())
-      f_.fail(p, "expected a non-empty array of [value, r, g, b], got " + describeJson(j));
+      f_.fail(p, std::string("expected a non-empty array of ") + shape + ", got " +
+                     describeJson(j));
+    double previous = 0.0;
     for (std::size_t i = 0; i < j.size(); ++i) {
       const std::string pi = f_.at(p, i);
-      if (!j[i].is_array() || j[i].size() != 4)
-        f_.fail(pi, "expected [value, r, g, b], got " + describeJson(j[i]));
+      if (!j[i].is_array() || j[i].size() != width)
+        f_.fail(pi, std::string("expected ") + shape + ", got " + describeJson(j[i]));
       const double v = f_.number(j[i][0], f_.at(pi, 0), kValues);
-      if (!w->colourPoints.empty() && v < w->colourPoints.back().value)
+      if (i > 0 && v < previous)
         f_.fail(f_.at(pi, 0), "values must not decrease (" + formatNumber(v) + " after " +
-                                  formatNumber(w->colourPoints.back().value) + ")");
-      glm::dvec3 c;
-      for (std::size_t k = 0; k < 3; ++k) c[int(k)] = f_.number(j[i][k + 1], f_.at(pi, k + 1), kUnit);
-      w->colourPoints.push_back({v, c});
+                                  formatNumber(previous) + ")");
+      take(j[i], pi, v);
+      previous = v;
     }
   }
 
