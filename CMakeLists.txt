@@ -19,6 +19,7 @@ set(EASEL_ROOT ${CMAKE_SOURCE_DIR})
 
 add_subdirectory(data)
 add_subdirectory(tf)
+add_subdirectory(classify)
 add_subdirectory(renderer)
 add_subdirectory(fusion)
 add_subdirectory(app)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/condition_options.h"
 #include "app/options.h"
 #include "data/error.h"
 #include "data/io/load_volume.h"
@@ -38,6 +39,7 @@ struct RenderOptions {
   bool reference = false;
   bool explain = false;
   CommonRenderOptions common;
+  ConditionOptions conditions;
 };
 
 // The output must never replace or land inside a study the scene reads.
@@ -74,8 +76,21 @@ void printAllocations() {
   std::printf("  %10zu bytes  total\n", gl::liveAllocationBytes());
 }
 
+void printNmd(const NmdVolume& nmd, const NmdUpdateStats& update) {
+  std::string materials;
+  for (const auto& m : nmd.materials) materials += (materials.empty() ? "" : ", ") + m;
+  const NmdGrid& g = nmd.grid;
+  std::printf("neighbourhood meta-data: %s over %dx%dx%d blocks of %d^3 voxels%s (%zu bytes; "
+              "16^2-bin local histograms would take %zu); %d channel(s) computed in %.1f ms\n",
+              materials.c_str(), g.dims[0], g.dims[1], g.dims[2], g.options.blockSize,
+              g.options.overlap ? ", half-overlapping" : "", nmd.memoryBytes(),
+              nmd.histogramBytes(256) * nmd.materials.size(), update.materialsComputed,
+              update.milliseconds);
+}
+
 RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
   Frame frame = prepareFrame(scene);
+  applyConditionOptions(o.conditions, frame);
   for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
 
   RenderResult r;
@@ -109,6 +124,7 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
                     100.0 * stats.occupiedBrickFraction,
                     stats.key.emptySpaceSkipping ? "used"
                                                  : "left out (it only pays below 85%)");
+      if (frame.job.nmd) printNmd(*frame.job.nmd, frame.nmdCache.lastUpdate());
       std::printf("variants compiled:\n");
       for (const auto& v : raycaster.compiledVariants()) std::printf("  %s\n", v.c_str());
       printAllocations();
@@ -187,6 +203,9 @@ void run(const RenderOptions& o) {
   if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
 
   refuseToOverwriteInputs(scene, output);
+  if (o.conditions.given() && needsFusion(scene))
+    throw Error("--rule conditions the single-volume renderer's function; this scene is drawn by "
+                "the fused renderer, which does not take spatial conditions");
   const RenderResult r = needsFusion(scene) ? renderFused(o, scene) : renderSingle(o, scene);
   const Image& image = r.image;
   writeImage(image, output);
@@ -211,7 +230,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render a scene, study or phantom to an image");
   cmd->add_option("input", o->input,
-                  "scene.json, a volume file, a DICOM directory, or phantom:torso|vessels|partial-volume")
+                  "scene.json, a volume file, a DICOM directory, or "
+                  "phantom:torso|vessels|partial-volume|air-pockets")
       ->required();
   cmd->add_option("-o,--output", o->output, "Output image (PNG)");
   cmd->add_option("--preset", o->preset, "Transfer-function preset for the volume (e.g. ct-bone)");
@@ -226,6 +246,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--dump-shaders", o->dumpShaders, "Write every assembled shader variant here");
   cmd->add_option("--stats", o->statsFile, "Write timing and sample counts as JSON");
   addCommonRenderOptions(*cmd, o->common);
+  addConditionOptions(*cmd, o->conditions);
   cmd->callback([o, &exitCode] {
     run(*o);
     exitCode = 0;

@@ -14,7 +14,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/commands.h"
+#include "app/condition_options.h"
 #include "app/options.h"
+#include "data/error.h"
 #include "data/io/load_volume.h"
 #include "fusion/render/fused_frame.h"
 #include "fusion/render/fused_raycaster.h"
@@ -31,6 +33,7 @@ struct ViewOptions {
   std::string screenshot;
   bool exitAfterFirstFrame = false;
   CommonRenderOptions common;
+  ConditionOptions conditions;
 };
 
 // Rotates the eye about the target: yaw about the camera's up axis, pitch about its right axis.
@@ -62,6 +65,10 @@ void run(const ViewOptions& o) {
   std::unique_ptr<FusedFrame> fused;
   if (needsFusion(scene)) fused = std::make_unique<FusedFrame>(prepareFusedFrame(scene));
   else single = std::make_unique<Frame>(prepareFrame(scene));
+  if (single) applyConditionOptions(o.conditions, *single);
+  else if (o.conditions.given())
+    throw Error("--rule conditions the single-volume renderer's function; this scene is drawn by "
+                "the fused renderer, which does not take spatial conditions");
   RenderSettings& settings = fused ? fused->job.settings : single->job.settings;
   Camera& camera = fused ? fused->job.camera : single->job.camera;
   auto ctx = gl::createWindowContext(settings.width, settings.height, "Easel - " + o.input, true);
@@ -166,6 +173,7 @@ void addViewCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--screenshot", o->screenshot, "Save the last frame shown to this PNG");
   cmd->add_flag("--exit", o->exitAfterFirstFrame, "Exit after the first frame (with --screenshot)");
   addCommonRenderOptions(*cmd, o->common);
+  addConditionOptions(*cmd, o->conditions);
   cmd->callback([o, &exitCode] {
     run(*o);
     exitCode = 0;

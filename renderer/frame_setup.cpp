@@ -95,8 +95,25 @@ Frame prepareFrame(const Scene& scene) {
   f.job.camera = scene.camera ? *scene.camera : defaultCamera(*f.volume);
   f.job.settings = scene.render;
   setTransferFunction(f.job, f.transferFunction);
+  updateConditions(f);
   f.job.checkSupported();
   return f;
+}
+
+void setSpatialConditions(Frame& frame, SpatialConditions conditions) {
+  conditions.validate("spatial conditions");
+  frame.transferFunction.conditions = std::move(conditions);
+  setTransferFunction(frame.job, frame.transferFunction);
+  updateConditions(frame);
+  frame.job.checkSupported();
+}
+
+void updateConditions(Frame& frame) {
+  try {
+    frame.job.nmd = frame.nmdCache.update(*frame.job.volume, frame.job.tf);
+  } catch (const Error& e) {
+    throw Error(frame.scene.path + ": " + e.what());
+  }
 }
 
 }  // namespace easel

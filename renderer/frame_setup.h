@@ -6,6 +6,7 @@
 #include <string>
 
 #include "data/scene/scene.h"
+#include "classify/nmd_cache.h"
 #include "data/volume.h"
 #include "renderer/render_job.h"
 #include "tf/transfer_function.h"
@@ -36,7 +37,14 @@ struct Frame {
   std::unique_ptr<Volume> volume;
   TransferFunction transferFunction;
   RenderJob job;
+  // The NMD of the function's spatial conditions: call updateConditions after changing it.
+  NmdCache nmdCache;
 };
+
+// Recomputes (only what changed of) the job's neighbourhood meta-data for its function.
+void updateConditions(Frame& frame);
+// Gives the frame's function these conditions (validated) and updates the job and its NMD.
+void setSpatialConditions(Frame& frame, SpatialConditions conditions);
 
 // Loads and resolves a single-volume scene. Scenes this renderer cannot draw yet (several
 // volumes, meshes) are refused with a message saying so, never drawn partially.

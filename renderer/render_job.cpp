@@ -13,8 +13,13 @@ TfLut2D RenderJob::classificationTable2D() const {
   return opacityPerSample() ? t : t.withCorrectedOpacity(stepInUnits());
 }
 
+ConditionTables RenderJob::conditionTables() const {
+  return bakeConditionTables(tf, ConditionProgram::compile(tf.conditions), lut.lo, lut.hi,
+                             settings.tfTableSize);
+}
+
 double RenderJob::maxOpacity(double a, double b) const {
-  if (settings.tfEvaluation == TfEvaluation::Analytic || tf.is2D()) return tf.maxOpacity(a, b);
+  if (analyticEvaluation() || tf.is2D() || conditioned()) return tf.maxOpacity(a, b);
   return lut.maxOpacity(a, b);
 }
 
@@ -66,6 +71,22 @@ void RenderJob::checkSupported() const {
                 "tf_evaluation \"table\")");
   if (lut.rgba.size() < 2 && !tf.is2D())
     throw Error("render job has no transfer-function table");
+  if (conditioned()) checkConditions(name);
+}
+
+void RenderJob::checkConditions(const std::string& name) const {
+  tf.conditions.validate(name + "'s spatial conditions");
+  if (tf.is2D())
+    throw Error(name + " has spatial conditions and is 2D; neighbourhood meta-data is computed "
+                "from 1D classifiers only (remove the conditions or the 2D widgets)");
+  if (settings.classification != Classification::Post)
+    throw Error(name + " has spatial conditions, which act on each widget's contribution after "
+                "reconstruction: use classification \"post\"");
+  const std::vector<std::string> materials = tf.conditions.materials();
+  if (!nmd || nmd->materials != materials ||
+      !(nmd->grid == NmdGrid::forVolume(volume->dims(), tf.conditions.nmd)))
+    throw Error(name + " has spatial conditions but the job has no neighbourhood meta-data of "
+                "their materials over this volume (compute it with classify/nmd_cache.h)");
 }
 
 void setTransferFunction(RenderJob& job, const TransferFunction& tf) {

@@ -18,6 +18,8 @@
 #include "data/camera.h"
 #include "data/scene/scene.h"
 #include "data/volume.h"
+#include "classify/nmd.h"
+#include "tf/condition_tables.h"
 #include "tf/preintegration.h"
 #include "tf/transfer_function.h"
 
@@ -40,7 +42,19 @@ struct RenderJob {
   Camera camera;
   RenderSettings settings;
   ShadingParams shadingParams;
+  // The neighbourhood meta-data of the function's spatial conditions (tf.conditions), over this
+  // volume; null when it has none. classify/nmd_cache.h computes it (prepareFrame does).
+  std::shared_ptr<const NmdVolume> nmd;
 
+  bool conditioned() const { return !tf.conditions.empty(); }
+  // Spatial conditions act on each widget's contribution, which one table has already combined:
+  // a conditioned function is evaluated per widget (analytic) or through per-group tables
+  // (tf/condition_tables.h; table evaluation, the default).
+  bool analyticEvaluation() const { return settings.tfEvaluation == TfEvaluation::Analytic; }
+  bool groupTables() const { return conditioned() && !analyticEvaluation(); }
+  // The group tables over the 1D table's domain, settings.tfTableSize entries, not corrected
+  // (correction follows the de-emphasis, per sample).
+  ConditionTables conditionTables() const;
   double worldStep() const { return settings.step * volume->minSpacing(); }
   // The step in opacity unit distances: what opacity is corrected for.
   double stepInUnits() const { return worldStep() / opacityUnitDistance; }
@@ -66,8 +80,12 @@ struct RenderJob {
   // Throws easel::Error for combinations that do not exist, saying what to change: analytic or
   // 2D evaluation without the function's widgets, pre-integration of a 2D function, pre-
   // classification with the cubic kernel or of a 2D function, two-channel functions (their
-  // volumes come with dual-energy support).
+  // volumes come with dual-energy support); spatial conditions other than post-classified,
+  // 1D, with the NMD of their materials over this volume.
   void checkSupported() const;
+
+ private:
+  void checkConditions(const std::string& name) const;
 };
 
 // The job for the table resolution in `settings`: bakes `tf` (1D functions) and keeps it.

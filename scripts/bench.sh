@@ -2,7 +2,8 @@
 # Full benchmarks (release build): Easel's raycaster against VTK 9.1 on bonsai and a CTA crop,
 # 512x512, step 0.5 voxel, shading off and on; then the transfer-function accuracy/cost figures
 # (table sizes, analytic evaluation, pre-integration); the BSP build times; the fused renderer
-# against brute force, image-level intermixing and VTK's vtkMultiVolume for 2, 3 and 4 volumes.
+# against brute force, image-level intermixing and VTK's vtkMultiVolume for 2, 3 and 4 volumes;
+# the neighbourhood meta-data of spatial conditions against SciPy, and the frame cost of rules.
 # JSON lines go to build/bench/*.jsonl.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -10,7 +11,7 @@ cd "$root"
 bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release --target easel_bench_raycast easel_bench_tf easel_bench_bsp \
-  easel_bench_fusion
+  easel_bench_fusion easel_bench_nmd
 mkdir -p build/bench
 export LP_NUM_THREADS="${LP_NUM_THREADS:-2}"
 build/release/tests/bench/easel_bench_raycast --size 512 --frames "${FRAMES:-5}" \
@@ -19,3 +20,5 @@ build/release/tests/bench/easel_bench_tf --size 256 --frames "${FRAMES:-5}" | te
 build/release/tests/bench/easel_bench_bsp | tee build/bench/bsp.jsonl
 build/release/tests/bench/easel_bench_fusion --size 512 --frames "${FRAMES:-5}" \
   --work-dir build/bench/fusion | tee build/bench/fusion.jsonl
+build/release/tests/bench/easel_bench_nmd --size 512 --frames "${FRAMES:-5}" \
+  --work-dir build/bench/nmd | tee build/bench/nmd.jsonl

@@ -37,6 +37,7 @@ endfunction()
 
 add_subdirectory(data)
 add_subdirectory(tf)
+add_subdirectory(classify)
 add_subdirectory(reference)
 add_subdirectory(raycast)
 add_subdirectory(render)

@@ -8,10 +8,15 @@ add_library(easel_tf
   widget.cpp
   transfer_function.cpp
   classifiers.cpp
+  spatial_conditions.cpp
+  spatial_conditions_json.cpp
+  condition_program.cpp
+  condition_tables.cpp
   labels.cpp
   tf_file.cpp
   presets.cpp
   preintegration.cpp
+  spatial_rules.cpp
   import/paraview_colormap.cpp
   import/slicer_volume_property.cpp
 )

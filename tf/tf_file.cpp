@@ -10,6 +10,7 @@
 #include "tf/import/paraview_colormap.h"
 #include "tf/import/slicer_volume_property.h"
 #include "tf/presets.h"
+#include "tf/spatial_conditions_json.h"
 
 namespace easel {
 
@@ -28,7 +29,7 @@ class TfReader {
                         bool requireVersion) const {
     f_.checkKeys(j, pointer,
                  {"format", "version", "name", "combine", "opacity_unit_distance", "widgets",
-                  "points", "preset", "description"});
+                  "points", "preset", "description", "spatial_conditions"});
     if (const Json* v = JsonFields::member(j, "version")) {
       const long long ver = f_.integer(*v, f_.at(pointer, "version"), 1, 1 << 20);
       if (ver > kTransferFunctionVersion)
@@ -96,6 +97,9 @@ class TfReader {
     if (const Json* u = JsonFields::member(j, "opacity_unit_distance"))
       tf.opacityUnitDistance =
           f_.number(*u, f_.at(pointer, "opacity_unit_distance"), {0.0, 1e4, true});
+    if (const Json* c = JsonFields::member(j, "spatial_conditions"))
+      tf.conditions =
+          readSpatialConditions(*c, f_, f_.at(pointer, "spatial_conditions"), tf.labels());
     return tf;
   }
 
@@ -322,6 +326,7 @@ Json documentJson(const TransferFunction& tf) {
   Json ws = Json::array();
   for (const Widget& w : tf.widgets()) ws.push_back(widgetJson(w));
   j["widgets"] = ws;
+  if (!tf.conditions.empty()) j["spatial_conditions"] = spatialConditionsJson(tf.conditions);
   return j;
 }
 

@@ -17,6 +17,7 @@
 #include <glm/vec4.hpp>
 
 #include "data/control_point.h"
+#include "tf/spatial_conditions.h"
 #include "tf/widget.h"
 
 namespace easel {
@@ -84,6 +85,9 @@ class TransferFunction {
   std::vector<std::string> labels() const;
 
   double opacityUnitDistance = 1.0;  // mm
+  // Rules that condition labelled widgets on nearby materials (empty: none). Their labels are
+  // checked against the widgets' when a file is read; RenderJob::checkSupported checks again.
+  SpatialConditions conditions;
 
   friend bool operator==(const TransferFunction&, const TransferFunction&) = default;
 

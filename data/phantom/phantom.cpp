@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "data/error.h"
+#include "data/phantom/air_pocket_phantom.h"
 #include "data/phantom/partial_volume_phantom.h"
 #include "data/phantom/random.h"
 #include "data/phantom/torso_phantom.h"
@@ -128,13 +129,16 @@ Volume PhantomTruth::sampleMaterials() const {
   return v;
 }
 
-std::vector<std::string> phantomNames() { return {"torso", "vessels", "partial-volume"}; }
+std::vector<std::string> phantomNames() {
+  return {"torso", "vessels", "partial-volume", "air-pockets"};
+}
 
 std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
                                                const PhantomOptions& options) {
   if (name == "torso") return std::make_unique<TorsoPhantom>(options);
   if (name == "vessels") return std::make_unique<VesselPhantom>(options);
   if (name == "partial-volume") return std::make_unique<PartialVolumePhantom>(options);
+  if (name == "air-pockets") return std::make_unique<AirPocketPhantom>(options);
   std::string names;
   for (const auto& n : phantomNames()) names += (names.empty() ? "" : ", ") + n;
   throw Error("unknown phantom '" + name + "' (known: " + names + ")");
@@ -148,6 +152,9 @@ Volume makeTorsoPhantom(const PhantomOptions& options) { return TorsoPhantom(opt
 Volume makeVesselPhantom(const PhantomOptions& options) { return VesselPhantom(options).sample(); }
 Volume makePartialVolumePhantom(const PhantomOptions& options) {
   return PartialVolumePhantom(options).sample();
+}
+Volume makeAirPocketPhantom(const PhantomOptions& options) {
+  return AirPocketPhantom(options).sample();
 }
 
 }  // namespace easel

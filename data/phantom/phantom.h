@@ -55,7 +55,7 @@ class PhantomTruth {
   PhantomOptions options_;
 };
 
-// "torso", "vessels", "partial-volume".
+// "torso", "vessels", "partial-volume", "air-pockets".
 std::vector<std::string> phantomNames();
 // Throws easel::Error listing phantomNames() on an unknown name.
 std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
@@ -65,5 +65,6 @@ Volume makePhantom(const std::string& name, const PhantomOptions& options);
 Volume makeTorsoPhantom(const PhantomOptions& options);
 Volume makeVesselPhantom(const PhantomOptions& options);
 Volume makePartialVolumePhantom(const PhantomOptions& options);
+Volume makeAirPocketPhantom(const PhantomOptions& options);
 
 }  // namespace easel

@@ -87,7 +87,8 @@ struct TransferFunctionSpec {
 
 struct VolumeEntry {
   std::string file;                     // file or DICOM directory (resolved against the scene dir)
-  std::string phantom;                  // or a built-in phantom: "torso", "vessels", "partial-volume"
+  std::string phantom;                  // or a built-in phantom: "torso", "vessels",
+                                        // "partial-volume", "air-pockets"
   std::string series;                   // optional DICOM SeriesInstanceUID to pick
   glm::dmat4 transform{1.0};            // applied after the file's own voxel-to-world
   std::string transferFunction;         // name in Scene::transferFunctions, or a preset name;

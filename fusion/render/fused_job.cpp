@@ -52,6 +52,11 @@ void FusedJob::checkSupported() const {
       throw Error(v.name + ": its transfer function '" + v.tf.name() +
                   "' is 2D; fused rendering takes 1D functions");
     if (v.lut.rgba.size() < 2) throw Error(v.name + ": no transfer-function table");
+    if (!v.tf.conditions.empty())
+      throw Error(v.name + ": its transfer function '" + v.tf.name() +
+                  "' has spatial conditions, which the single-volume renderer draws; fused "
+                  "rendering samples the functions' tables (remove \"spatial_conditions\" or "
+                  "render this volume alone)");
     if (!(v.weight >= 0.0 && v.weight <= 1.0))
       throw Error(v.name + ": weight " + std::to_string(v.weight) + " is outside [0, 1]");
     if (!(v.opacityUnitDistance > 0.0))

@@ -34,7 +34,7 @@ std::vector<Setting> settings(const RenderJob& base, bool quick) {
     s.push_back({"kernel", kernelName(k), [k](RenderJob& j) { j.settings.kernel = k; }});
   for (Classification c : {Classification::Post, Classification::Pre, Classification::PreIntegrated}) {
     if (c == Classification::Pre && base.settings.kernel == Kernel::TricubicBSpline) continue;
-    if (c != Classification::Post && base.tf.is2D()) continue;
+    if (c != Classification::Post && (base.tf.is2D() || base.conditioned())) continue;
     s.push_back({"classification", classificationName(c),
                  [c](RenderJob& j) { j.settings.classification = c; }});
   }

@@ -10,6 +10,7 @@
 #include "data/error.h"
 #include "renderer/raycast/raycast_params.h"
 #include "renderer/raycast/volume_texture.h"
+#include "tf/condition_program.h"
 
 namespace easel {
 
@@ -54,8 +55,26 @@ double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int
     vu.occupancy = gl::Texture();
     vu.occupancyContents.clear();
   }
-  std::vector<std::uint8_t> occ =
-      occupancy(vu.grid, [&](double a, double b) { return job.maxOpacity(a, b); });
+  std::vector<std::uint8_t> occ;
+  if (job.conditioned()) {
+    // Where the NMD shows a rule cannot be met, its widgets are (nearly) transparent: outer air
+    // under "air near blood" is then skipped like empty space.
+    const ConditionProgram program = ConditionProgram::compile(job.tf.conditions);
+    const ConditionTables tables = job.groupTables() ? job.conditionTables() : ConditionTables{};
+    occ = occupancyInRegions(vu.grid, [&](double a, double b, const glm::dvec3& lo,
+                                          const glm::dvec3& hi) {
+      double nmdMin[kMaxConditionMaterials], nmdMax[kMaxConditionMaterials];
+      double bounds[kMaxConditionRules];
+      // One voxel more on each side: float error at a brick face can keep a neighbour's sample.
+      job.nmd->range(lo - 1.0, hi + 1.0, nmdMin, nmdMax);
+      program.factorBounds(nmdMin, nmdMax, bounds);
+      // The tables' bound covers their interpolation, as the 1D table's does.
+      return job.groupTables() ? tables.maxOpacity(a, b, program, bounds, job.tf.combineRule())
+                               : conditionedMaxOpacity(job.tf, program, bounds, a, b);
+    });
+  } else {
+    occ = occupancy(vu.grid, [&](double a, double b) { return job.maxOpacity(a, b); });
+  }
   std::size_t occupied = 0;
   for (std::uint8_t o : occ) occupied += o;
   const double fraction = double(occupied) / double(std::max<std::size_t>(occ.size(), 1));
@@ -112,6 +131,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   setCameraRays(p, job.camera, s.width, s.height);
   p.background = glm::vec4(s.background);
   tf_.prepare(job, key, p);
+  conditions_.prepare(job, key, p);
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
   const double dt = job.worldStep();
   p.march = glm::vec4(float(dt), float(job.stepInUnits()), float(s.earlyTermination),
@@ -128,6 +148,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
   glBindTextureUnit(0, vu.gpu.texture.id());
   tf_.bind(key);
+  conditions_.bind(key);
   if (key.emptySpaceSkipping) glBindTextureUnit(2, vu.occupancy.id());
   output_.bind(s.width, s.height);
   const double dispatchMs = output_.dispatch();

@@ -12,6 +12,7 @@
 
 #include "data/image.h"
 #include "renderer/gl/objects.h"
+#include "renderer/raycast/condition_upload.h"
 #include "renderer/raycast/frame_output.h"
 #include "renderer/raycast/shader_key.h"
 #include "renderer/raycast/skip_grid.h"
@@ -60,6 +61,7 @@ class GpuRaycaster {
   shader::ProgramCache<ShaderKey> programs_{"raycast/raycast.comp.glsl"};
   std::unique_ptr<VolumeUpload> volume_;
   TfUpload tf_;
+  ConditionUpload conditions_;
   FrameOutput output_{"raycast"};
   gl::Buffer params_;
 };

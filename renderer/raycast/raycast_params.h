@@ -23,8 +23,11 @@ struct alignas(16) RaycastParams {
   glm::ivec4 imageSize;
   glm::ivec4 skipDims;
   glm::ivec4 tfInfo;
+  glm::vec4 nmdMap;
+  glm::ivec4 nmdDims;
+  glm::vec4 conditionSpan;
 };
-// 2 mat4 + 11 vec4 + 4 ivec4, all 16-byte aligned: any change here must change params.glsl.
-static_assert(sizeof(RaycastParams) == 2 * 64 + 15 * 16, "std140 layout of RaycastParams");
+// 2 mat4 + 13 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
+static_assert(sizeof(RaycastParams) == 2 * 64 + 18 * 16, "std140 layout of RaycastParams");
 
 }  // namespace easel

@@ -24,8 +24,17 @@ std::map<std::string, std::string> ShaderKey::defines() const {
           for (char& c : n) c = char(std::toupper(static_cast<unsigned char>(c)));
           d["WIDGET_" + n] = "1";
         }
-      if (additive) d["TF_COMBINE_ADDITIVE"] = "1";
       break;
+    case TfSource::GroupTables: d["TF_GROUP_TABLES"] = "1"; break;
+  }
+  if (additive) d["TF_COMBINE_ADDITIVE"] = "1";
+  if (conditionRules > 0) {
+    d["SPATIAL_CONDITIONS"] = "1";
+    d["CONDITION_RULES"] = std::to_string(conditionRules);
+    d["NMD_CHANNELS"] = std::to_string(nmdChannels);
+    if (deEmphasis != DeEmphasis::Saturation) d["DEEMPHASIS_OPACITY"] = "1";
+    if (deEmphasis != DeEmphasis::Opacity) d["DEEMPHASIS_SATURATION"] = "1";
+    if (conditionProduct) d["CONDITION_AND_PRODUCT"] = "1";
   }
   if (classification == Classification::Pre) d["CLASSIFY_PRE"] = "1";
   if (classification == Classification::PreIntegrated) d["CLASSIFY_PREINTEGRATED"] = "1";
@@ -43,8 +52,12 @@ std::string ShaderKey::name() const {
     n += "-analytic";
     for (int s = 0; s < 8; ++s)
       if (widgetShapes & (1u << s)) n += std::string("-") + shapeName(WidgetShape(s));
-    if (additive) n += "-additive";
   }
+  if (tfSource == TfSource::GroupTables) n += "-grouptables";
+  if (additive) n += "-additive";
+  if (conditionRules > 0)
+    n += "-rules" + std::to_string(conditionRules) + "-nmd" + std::to_string(nmdChannels) + "-" +
+         deEmphasisName(deEmphasis) + (conditionProduct ? "-product" : "");
   if (classification != Classification::Post) n += std::string("-") + classificationName(classification);
   if (tfUsesGradient) n += "-gradient";
   if (shading) n += "-shaded";
@@ -69,7 +82,17 @@ ShaderKey shaderKeyFor(const RenderJob& job) {
   ShaderKey k = shaderKeyFor(s);
   const TransferFunction& tf = job.tf;
   k.tfUsesGradient = tf.axes() == WidgetAxes::ValueGradient;
-  if (s.tfEvaluation == TfEvaluation::Analytic) {
+  if (job.conditioned()) {
+    k.conditionRules = int(tf.conditions.rules.size());
+    k.nmdChannels = int(tf.conditions.materials().size());
+    k.deEmphasis = tf.conditions.mode;
+    k.conditionProduct = tf.conditions.conjunction == ConditionAnd::Product;
+  }
+  if (job.groupTables()) {
+    k.tfSource = TfSource::GroupTables;
+    k.additive = tf.combineRule() == CombineRule::Additive;
+    k.opacityPerSample = true;  // the factors come after the lookup; correction after them
+  } else if (s.tfEvaluation == TfEvaluation::Analytic) {
     k.tfSource = TfSource::Analytic;
     k.additive = tf.combineRule() == CombineRule::Additive;
     for (const Widget& w : tf.widgets())

@@ -7,13 +7,15 @@
 #include <tuple>
 
 #include "data/scene/scene.h"
+#include "tf/spatial_conditions.h"
 
 namespace easel {
 
 struct RenderJob;
 
 // Where a sample's colour and opacity come from.
-enum class TfSource { Table1D, Table2D, Analytic };
+// GroupTables: a conditioned 1D function through per-group tables (tf/condition_tables.h).
+enum class TfSource { Table1D, Table2D, Analytic, GroupTables };
 
 struct ShaderKey {
   Kernel kernel = Kernel::Trilinear;
@@ -25,12 +27,18 @@ struct ShaderKey {
   bool tfUsesGradient = false;  // a 2D function over (value, gradient magnitude)
   bool additive = false;        // analytic only: the TF's combination rule
   std::uint8_t widgetShapes = 0;  // analytic only: bit i set when WidgetShape(i) occurs
+  // Spatial conditions (group tables or analytic; 0 rules: none of their code is compiled).
+  int conditionRules = 0;
+  int nmdChannels = 0;          // materials the rules read, one NMD channel each
+  DeEmphasis deEmphasis = DeEmphasis::Opacity;
+  bool conditionProduct = false;  // `and` as a product (else the minimum)
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
   auto tie() const {
     return std::tie(kernel, shading, emptySpaceSkipping, opacityPerSample, tfSource,
-                    classification, tfUsesGradient, additive, widgetShapes);
+                    classification, tfUsesGradient, additive, widgetShapes, conditionRules,
+                    nmdChannels, deEmphasis, conditionProduct);
   }
 };
 

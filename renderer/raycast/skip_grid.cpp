@@ -75,6 +75,20 @@ std::vector<std::uint8_t> occupancy(const MinMaxGrid& g,
   return occ;
 }
 
+std::vector<std::uint8_t> occupancyInRegions(const MinMaxGrid& g,
+                                             const RegionOpacityBound& maxOpacity) {
+  std::vector<std::uint8_t> occ(g.minValue.size(), 0);
+  std::size_t b = 0;
+  for (int z = 0; z < g.dims[2]; ++z)
+    for (int y = 0; y < g.dims[1]; ++y)
+      for (int x = 0; x < g.dims[0]; ++x, ++b) {
+        if (g.minValue[b] > g.maxValue[b]) continue;
+        const glm::dvec3 lo = glm::dvec3(x, y, z) * double(g.block) - 0.5;
+        occ[b] = maxOpacity(g.minValue[b], g.maxValue[b], lo, lo + double(g.block)) > 0.0 ? 1 : 0;
+      }
+  return occ;
+}
+
 std::vector<std::uint8_t> occupancy(const MinMaxGrid& g, const TfLut& lut) {
   return occupancy(g, [&](double a, double b) { return lut.maxOpacity(a, b); });
 }

@@ -28,5 +28,11 @@ MinMaxGrid computeMinMaxGrid(const Volume& volume, int block);
 std::vector<std::uint8_t> occupancy(const MinMaxGrid& grid,
                                     const std::function<double(double, double)>& maxOpacity);
 std::vector<std::uint8_t> occupancy(const MinMaxGrid& grid, const TfLut& lut);
+// The same with each brick's index-space box [lo, hi] passed on, for bounds that depend on where
+// the brick is (spatial conditions bound their factors from the NMD over it).
+using RegionOpacityBound =
+    std::function<double(double a, double b, const glm::dvec3& lo, const glm::dvec3& hi)>;
+std::vector<std::uint8_t> occupancyInRegions(const MinMaxGrid& grid,
+                                             const RegionOpacityBound& maxOpacity);
 
 }  // namespace easel

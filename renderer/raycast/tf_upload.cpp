@@ -54,6 +54,21 @@ void TfUpload::table1D(const TfLut& lut) {
   table1DContents_ = lut.rgba;
 }
 
+void TfUpload::groupTables(const ConditionTables& t) {
+  if (groups_ && t.rgba == groupContents_) return;
+  const glm::ivec2 size(t.n, 2 * t.groups);
+  if (!groups_ || size != groupSize_)
+    groups_ = gl::Texture::create2D(GL_RGBA32F, size.x, size.y, t.rgba.size() * 16,
+                                    "conditioned transfer-function tables (" +
+                                        std::to_string(t.groups) + " groups of " +
+                                        std::to_string(t.n) + ")");
+  glTextureSubImage2D(groups_.id(), 0, 0, 0, size.x, size.y, GL_RGBA, GL_FLOAT, t.rgba.data());
+  linearClamped(groups_.id());
+  gl::checkError("uploading the conditioned transfer-function tables");
+  groupContents_ = t.rgba;
+  groupSize_ = size;
+}
+
 TfUpload::TableInputs TfUpload::inputsOf(const RenderJob& job) {
   TableInputs in;
   in.tf = job.tf;
@@ -150,7 +165,14 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams
       widgets(job.tf);
       p.tfInfo.x = int(widgetContents_.size() / 3);  // a lone placeholder record counts 0
       break;
+    case TfSource::GroupTables: {
+      const ConditionTables t = job.conditionTables();
+      groupTables(t);
+      setX(t.lo, t.hi, t.n);
+      break;
+    }
   }
+  if (key.tfSource != TfSource::GroupTables) groups_ = gl::Texture(), groupContents_.clear();
   if (key.tfSource != TfSource::Table1D || key.classification == Classification::PreIntegrated)
     table1D_ = gl::Texture(), table1DContents_.clear();
   if (key.tfSource != TfSource::Table2D) table2D_ = gl::Texture();
@@ -178,6 +200,7 @@ void TfUpload::bind(const ShaderKey& key) const {
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, widgets_.id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, points_.id());
       break;
+    case TfSource::GroupTables: glBindTextureUnit(5, groups_.id()); break;
   }
   if (key.classification == Classification::PreIntegrated) glBindTextureUnit(6, pre_.id());
 }

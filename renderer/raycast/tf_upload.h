@@ -1,6 +1,7 @@
 #pragma once
 // The transfer function on the GPU, in whichever form the frame's ShaderKey samples it: a 1D or
-// 2D table texture, the widgets as SSBOs (analytic evaluation), and the pre-integration table.
+// 2D table texture, the widgets as SSBOs (analytic evaluation), a conditioned function's group
+// tables, and the pre-integration table.
 // Each is uploaded only when its contents change, and forms the frame does not use are freed.
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "renderer/raycast/raycast_params.h"
 #include "renderer/raycast/shader_key.h"
 #include "renderer/render_job.h"
+#include "tf/condition_tables.h"
 
 namespace easel {
 
@@ -40,6 +42,7 @@ class TfUpload {
   void table1D(const TfLut& lut);
   void table2D(const RenderJob& job, const TableInputs& inputs);
   void widgets(const TransferFunction& tf);
+  void groupTables(const ConditionTables& tables);
   void preIntegration(const RenderJob& job, const TableInputs& inputs);
 
   gl::Texture table1D_, table2D_, pre_;
@@ -49,6 +52,9 @@ class TfUpload {
   glm::dvec4 table2DRange_{0.0};  // xlo, xhi, ylo, yhi
   int preSize_ = 0;
   glm::dvec2 preRange_{0.0};      // lo, hi
+  gl::Texture groups_;  // conditioned functions (tf/condition_tables.h)
+  std::vector<glm::vec4> groupContents_;
+  glm::ivec2 groupSize_{0, 0};
   gl::Buffer widgets_, points_;
   std::vector<glm::vec4> widgetContents_, pointContents_;
 };

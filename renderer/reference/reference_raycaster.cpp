@@ -11,6 +11,7 @@
 #include <glm/matrix.hpp>
 
 #include "data/error.h"
+#include "tf/condition_program.h"
 #include "tf/opacity_correction.h"
 #include "tf/preintegration.h"
 #include "renderer/reference/ray_box.h"
@@ -29,6 +30,8 @@ struct Prepared {
   bool table2D = false;
   bool perSample = false;      // correct each sample's opacity (else the table is corrected)
   bool usesGradient = false;   // 2D over gradient magnitude
+  ConditionProgram conditions;  // empty when the function has none
+  ConditionTables groups;       // conditioned functions evaluated through tables
   glm::dmat4 worldToIndex;
   glm::dmat3 gradientToWorld;  // inverse transpose of the linear part: index gradient -> world
   double dt;
@@ -45,11 +48,14 @@ Prepared prepare(const RenderJob& job) {
   p.gradientToWorld = glm::transpose(glm::dmat3(p.worldToIndex));
   p.dt = job.worldStep();
   p.stepInUnits = job.stepInUnits();
-  p.analytic = s.tfEvaluation == TfEvaluation::Analytic;
+  p.analytic = job.analyticEvaluation();
+  if (job.conditioned()) p.conditions = ConditionProgram::compile(job.tf.conditions);
+  if (job.groupTables()) p.groups = job.conditionTables();
   p.table2D = !p.analytic && job.tf.is2D();
   p.usesGradient = job.tf.axes() == WidgetAxes::ValueGradient;
   // Analytic evaluation has no table to hold corrected opacities (as in shader_key.cpp).
-  p.perSample = job.opacityPerSample() || p.analytic;
+  // Conditions de-emphasise after the lookup: the correction has to follow them.
+  p.perSample = job.opacityPerSample() || p.analytic || job.conditioned();
   if (p.table2D) p.lut2D = job.classificationTable2D();
   else if (!p.analytic) p.lut = job.classificationTable();
   if (s.classification == Classification::PreIntegrated) {
@@ -63,6 +69,20 @@ glm::dvec4 classify(const RenderJob& job, const Prepared& prep, double value, do
   if (prep.analytic) return job.tf.evaluate(value, y);
   if (prep.table2D) return prep.lut2D.sample(value, y);
   return prep.lut.sample(value);
+}
+
+// Post-classification at index position p: spatial conditions read the NMD there.
+glm::dvec4 classifyAt(const RenderJob& job, const Prepared& prep, const glm::dvec3& p,
+                      double value, double y) {
+  if (!prep.conditions.empty()) {
+    double nmd[kMaxConditionMaterials], factors[kMaxConditionRules];
+    job.nmd->sample(p, nmd);
+    prep.conditions.factors(nmd, factors);
+    if (job.groupTables())
+      return prep.groups.sample(value, prep.conditions, factors, job.tf.combineRule());
+    return evaluateConditioned(job.tf, prep.conditions, factors, value, y);
+  }
+  return classify(job, prep, value, y);
 }
 
 // Pre-classification (shaders/raycast/preclassify.glsl): the voxels around p classified, then
@@ -139,7 +159,7 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
         front = value;
         c = glm::dvec4(seg.a > 0.0 ? glm::dvec3(seg) / seg.a : glm::dvec3(0.0), seg.a);
       } else {
-        c = classify(job, prep, value, prep.usesGradient ? glm::length(gw) : 0.0);
+        c = classifyAt(job, prep, p, value, prep.usesGradient ? glm::length(gw) : 0.0);
       }
     }
     const double a = prep.perSample ? correctedOpacity(c.a, prep.stepInUnits) : c.a;

@@ -18,4 +18,7 @@ layout(std140, binding = 0) uniform RaycastParams {
   ivec4 imageSize;        // width, height
   ivec4 skipDims;         // occupancy grid dimensions
   ivec4 tfInfo;           // widget count, 2D table nx, ny, pre-integration table n
+  vec4 nmdMap;            // NMD: 1 / stride, centre of block 0 (index), min opacity
+  ivec4 nmdDims;          // NMD blocks per axis
+  vec4 conditionSpan;     // values outside [x, y] give the conditioned widgets no opacity
 } P;

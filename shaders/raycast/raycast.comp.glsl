@@ -3,10 +3,12 @@
 // renderer/render_job.h and docs/architecture.md; renderer/reference implements it in double.
 // Specialised by the ShaderKey's defines (renderer/raycast/shader_key.h):
 //   KERNEL_*                         reconstruction
-//   TF_TABLE_1D | TF_TABLE_2D | TF_ANALYTIC, WIDGET_*, TF_COMBINE_ADDITIVE   evaluation
+//   TF_TABLE_1D | TF_TABLE_2D | TF_ANALYTIC | TF_GROUP_TABLES, WIDGET_*, TF_COMBINE_ADDITIVE
+//                                    evaluation
 //   TF_USES_GRADIENT                 2D functions over (value, gradient magnitude)
 //   CLASSIFY_PRE | CLASSIFY_PREINTEGRATED   (default: post-classification)
 //   SHADING, EMPTY_SPACE_SKIPPING, OPACITY_PER_SAMPLE
+//   SPATIAL_CONDITIONS, CONDITION_RULES, NMD_CHANNELS, DEEMPHASIS_*   (group tables or analytic)
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "raycast/params.glsl"
@@ -15,7 +17,12 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "raycast/reconstruct.glsl"
 #include "tf/opacity.glsl"
 #include "tf/bilinear.glsl"
-#if defined(TF_TABLE_1D)
+#ifdef SPATIAL_CONDITIONS
+#include "classify/conditions.glsl"
+#endif
+#if defined(TF_GROUP_TABLES)
+#include "tf/group_tables.glsl"
+#elif defined(TF_TABLE_1D)
 #include "tf/table1d.glsl"
 #elif defined(TF_TABLE_2D)
 #include "tf/table2d.glsl"
@@ -126,6 +133,9 @@ void main() {
       // The table holds premultiplied colour; shading below wants the colour itself.
       vec4 c = vec4(seg.a > 0.0 ? seg.rgb / seg.a : vec3(0.0), seg.a);
 #else
+#ifdef SPATIAL_CONDITIONS
+      prepareConditions(p, value);
+#endif
       vec4 c = classify(value, y);
 #endif
 #endif

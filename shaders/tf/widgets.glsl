@@ -100,7 +100,12 @@ vec4 classify(float value, float y) {
     TfWidget w = widgets[i];
     float a = w.colour.a * widgetShape(w, value, y);
     if (a > 0.0) {
-      weighted += widgetColour(w, value) * a;
+      vec3 rgb = widgetColour(w, value);
+#ifdef SPATIAL_CONDITIONS
+      conditionWidget(i, rgb, a);  // shaders/classify/conditions.glsl
+      if (!(a > 0.0)) continue;
+#endif
+      weighted += rgb * a;
       sum += a;
       top = max(top, a);
     }

@@ -403,5 +403,45 @@ TEST(CliFusion, ViewerShowsFusedScenes) {
   EXPECT_LE(compareImages(readImage(shot), readImage(headless)).maxError, 1.0 / 255.0);
 }
 
+// Spatial conditions from the command line and from a scene's TF file.
+std::string pocketScene() { return (test::sourceRoot() / "scenes/air-pockets.json").string(); }
+
+TEST(CliConditions, RulesRenderAndExplainTheirMetaData) {
+  CliRun r = easel("render " + pocketScene() + " --size 32x32 --explain -o " +
+                   scratch("pockets.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("-rules1-nmd1-opacity"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("neighbourhood meta-data: blood over 32x32x32 blocks"),
+            std::string::npos) << r.output;
+  r = easel("render phantom:air-pockets --tf " +
+            (test::sourceRoot() / "scenes/tf/air-near-blood.json").string() +
+            " --size 32x32 --rule 'air not near blood' --rule-mode both --nmd-block 4 --explain" +
+            " -o " +
+            scratch("pockets-cli.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("-both"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("blocks of 4^3 voxels"), std::string::npos) << r.output;
+}
+
+TEST(CliConditions, BadRulesAndOptionsAreClearErrors) {
+  const std::string out = " --size 32x32 -o " + scratch("pockets-bad.png").string();
+  CliRun r = easel("render " + pocketScene() + " --rule 'air nera blood'" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--rule"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("column"), std::string::npos) << r.output;
+  r = easel("render phantom:torso --rule-mode saturation" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("no rules (give --rule)"), std::string::npos) << r.output;
+  r = easel("render " + pocketScene() + " --nmd-block 7" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("must be even"), std::string::npos) << r.output;
+  r = easel("render " + fusedScene() + " --rule 'air near blood'" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("fused renderer"), std::string::npos) << r.output;
+  r = easel("render " + pocketScene() + " --classification pre" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("classification \"post\""), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace easel

@@ -28,3 +28,14 @@ target_link_libraries(easel_bench_bsp PRIVATE easel_fusion_bsp CLI11::CLI11
 easel_warnings(easel_bench_bsp)
 add_test(NAME bench_smoke_bsp COMMAND easel_bench_bsp --smoke)
 set_tests_properties(bench_smoke_bsp PROPERTIES LABELS "bench-smoke" TIMEOUT 300)
+
+# Neighbourhood meta-data (time, memory, SciPy's box filter side by side) and the frame cost of
+# 0-4 spatial rules.
+add_executable(easel_bench_nmd nmd_bench.cpp)
+target_link_libraries(easel_bench_nmd PRIVATE easel_renderer easel_classify easel_data easel_tf
+  easel_test_support CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_nmd)
+add_test(NAME bench_smoke_nmd
+  COMMAND easel_bench_nmd --smoke --work-dir ${CMAKE_BINARY_DIR}/bench-smoke)
+set_tests_properties(bench_smoke_nmd PROPERTIES LABELS "bench-smoke" TIMEOUT 300
+  ENVIRONMENT "LP_NUM_THREADS=2")

@@ -144,7 +144,7 @@ TEST_P(EveryPhantom, RejectsBadOptions) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Phantoms, EveryPhantom,
-                         ::testing::Values("torso", "vessels", "partial-volume"),
+                         ::testing::Values("torso", "vessels", "partial-volume", "air-pockets"),
                          [](const auto& param) {
                            std::string n = param.param;
                            for (char& c : n)
@@ -157,6 +157,7 @@ TEST(PhantomDispatch, NamesAndFactoriesAgree) {
   EXPECT_TRUE(sameBytes(makePhantom("torso", o), makeTorsoPhantom(o)));
   EXPECT_TRUE(sameBytes(makePhantom("vessels", o), makeVesselPhantom(o)));
   EXPECT_TRUE(sameBytes(makePhantom("partial-volume", o), makePartialVolumePhantom(o)));
+  EXPECT_TRUE(sameBytes(makePhantom("air-pockets", o), makeAirPocketPhantom(o)));
   for (const auto& name : phantomNames()) EXPECT_EQ(makePhantomTruth(name, o)->name(), name);
 }
 

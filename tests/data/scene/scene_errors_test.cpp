@@ -89,7 +89,8 @@ std::vector<BadScene> cases() {
       {"EmptyFile", withVolume("{\"file\": \"\"}"), "/volumes/0/file", "\"file\"",
        "must not be empty"},
       {"UnknownPhantom", withVolume("{\"phantom\": \"torsoo\"}"), "/volumes/0/phantom", "torsoo",
-       "unknown phantom 'torsoo' (did you mean 'torso'?) (known: torso, vessels, partial-volume)"},
+       "unknown phantom 'torsoo' (did you mean 'torso'?) "
+       "(known: torso, vessels, partial-volume, air-pockets)"},
       {"PhantomOptionOnFile", withVolume("{\"file\": \"a.nii\",\n     \"dims\": [4, 4, 4]}"),
        "/volumes/0/dims", "dims", "'dims' applies only to phantoms"},
       {"SeriesOnPhantom", withVolume("{" + phantom + ",\n     \"series\": \"1.2\"}"),

@@ -1,0 +1,34 @@
+#pragma once
+// Computes one material's NMD channel (classify/nmd.h) from a volume and a transfer function's
+// classifiers: P(C_m | y) per voxel, then normalised box sums over the blocks, separably (three
+// passes of prefix sums, so the cost does not grow with the block size), multi-threaded.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "classify/nmd.h"
+#include "data/volume.h"
+#include "tf/classifiers.h"
+
+namespace easel {
+
+// P(C_m | y) of the material with this canonical label, per voxel (x fastest); NaN where the
+// voxel is not finite. Throws easel::Error when the function has no such label or the volume
+// has several components.
+std::vector<float> materialProbabilities(const Volume& volume,
+                                         const MaterialClassifiers& classifiers,
+                                         const std::string& material);
+// For integer volumes: P(C_m | value(stored)) for every stored value from the stored range's
+// minimum to its maximum (the exact per-voxel answer, and the material's signature in the cache).
+std::vector<float> storedValueProbabilities(const Volume& volume,
+                                            const MaterialClassifiers& classifiers,
+                                            const std::string& material);
+
+// Block averages of `perVoxel` (NaN entries excluded from both sums and counts; a block with no
+// finite voxel averages 0), in [0, 1], blockCount() of them, x fastest. `threads` <= 0: all cores.
+std::vector<double> blockAverages(const std::vector<float>& perVoxel, const NmdGrid& grid,
+                                  int threads = 0);
+// round(255 * average): the stored form (error at most 0.5 / 255 per block).
+std::vector<std::uint8_t> quantiseNmd(const std::vector<double>& averages);
+
+}  // namespace easel

@@ -1,0 +1,97 @@
+#include "renderer/raycast/condition_upload.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "data/error.h"
+#include "tf/condition_program.h"
+
+namespace easel {
+
+namespace {
+// Replaces `buffer` when its contents change (SSBOs must not be empty: one pad entry).
+template <class T>
+void uploadArray(gl::Buffer& buffer, std::vector<T>& held, std::vector<T> contents,
+                 const char* label) {
+  if (contents.empty()) contents.push_back(T{});
+  if (buffer && contents == held) return;
+  buffer = gl::Buffer::create(contents.size() * sizeof(T), contents.data(), 0, label);
+  held = std::move(contents);
+}
+}  // namespace
+
+void ConditionUpload::uploadNmd(const NmdVolume& nmd) {
+  const auto& g = nmd.grid.dims;
+  const GLenum internal = nmd.texelChannels == 1   ? GL_R8
+                          : nmd.texelChannels == 2 ? GL_RG8
+                                                   : GL_RGBA8;
+  const GLenum format = nmd.texelChannels == 1 ? GL_RED : nmd.texelChannels == 2 ? GL_RG : GL_RGBA;
+  std::string label = "neighbourhood meta-data";
+  for (const auto& m : nmd.materials) label += " " + m;
+  texture_ = gl::Texture::create3D(internal, g[0], g[1], g[2], nmd.texels.size(),
+                                   label + " (" + std::to_string(g[0]) + "x" +
+                                       std::to_string(g[1]) + "x" + std::to_string(g[2]) + ")");
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage3D(texture_.id(), 0, 0, 0, 0, g[0], g[1], g[2], format, GL_UNSIGNED_BYTE,
+                      nmd.texels.data());
+  glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl::checkError("uploading the neighbourhood meta-data");
+}
+
+void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams& p) {
+  p.nmdMap = glm::vec4(0.0f);
+  p.nmdDims = glm::ivec4(0);
+  p.conditionSpan = glm::vec4(0.0f);
+  if (key.conditionRules == 0) {  // nothing of this kind stays on the GPU
+    *this = ConditionUpload();
+    return;
+  }
+  if (!job.nmd) throw Error("spatial conditions without neighbourhood meta-data");
+  if (!texture_ || nmd_ != job.nmd) {
+    texture_ = gl::Texture();  // free before allocating (GPU budget)
+    uploadNmd(*job.nmd);
+    nmd_ = job.nmd;
+  }
+  const ConditionProgram program = ConditionProgram::compile(job.tf.conditions);
+  std::vector<glm::vec4> terms;
+  for (const ConditionTermCode& t : program.terms)
+    terms.push_back(glm::vec4(float(t.lo), float(t.hi), float(t.channel), t.negated ? 1.0f : 0.0f));
+  std::vector<glm::ivec2> spans;
+  for (const ConditionSpan& r : program.rules) spans.push_back({r.first, r.count});
+  for (const ConditionSpan& c : program.clauses) spans.push_back({c.first, c.count});
+  // In the order tf_upload packs the widgets: enabled visual ones.
+  std::vector<int> rules;
+  for (const Widget& w : job.tf.widgets())
+    if (w.enabled && w.role == WidgetRole::Visual) rules.push_back(program.ruleOf(w));
+  uploadArray(terms_, termContents_, std::move(terms), "spatial condition terms");
+  uploadArray(spans_, spanContents_, std::move(spans), "spatial condition rules and clauses");
+  uploadArray(widgetRules_, widgetRuleContents_, std::move(rules),
+              "spatial condition widget rules");
+
+  const NmdGrid& g = job.nmd->grid;
+  p.nmdMap = glm::vec4(1.0f / float(g.options.stride()), float(g.firstCentre()),
+                       float(program.minOpacity), 0.0f);
+  if (key.tfSource == TfSource::GroupTables) {
+    // Widened by a float ulp or so at each end: the shader compares float values.
+    const glm::dvec2 span = job.conditionTables().conditionedSpan();
+    const double m = std::numeric_limits<float>::max();
+    auto widen = [&](double v, double dir) {
+      if (!std::isfinite(v)) return float(dir * m);
+      return float(std::clamp(v + dir * (1e-6 * std::abs(v) + 1e-6), -m, m));
+    };
+    p.conditionSpan = glm::vec4(widen(span.x, -1.0), widen(span.y, 1.0), 0.0f, 0.0f);
+  }
+  p.nmdDims = glm::ivec4(g.dims[0], g.dims[1], g.dims[2], 0);
+}
+
+void ConditionUpload::bind(const ShaderKey& key) const {
+  if (key.conditionRules == 0) return;
+  glBindTextureUnit(3, texture_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, terms_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, spans_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, widgetRules_.id());
+}
+
+}  // namespace easel

@@ -1,0 +1,35 @@
+#pragma once
+// Spatial conditions on the GPU (shaders/classify/conditions.glsl): the NMD texture, the rules
+// flattened by tf/condition_program.h and each widget's rule. Uploaded only when they change;
+// freed when a frame has no conditions.
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+#include <memory>
+#include <vector>
+
+#include "classify/nmd.h"
+#include "renderer/gl/objects.h"
+#include "renderer/raycast/raycast_params.h"
+#include "renderer/raycast/shader_key.h"
+#include "renderer/render_job.h"
+
+namespace easel {
+
+class ConditionUpload {
+ public:
+  // Uploads what `key` needs and fills params.nmdMap / nmdDims.
+  void prepare(const RenderJob& job, const ShaderKey& key, RaycastParams& params);
+  void bind(const ShaderKey& key) const;
+
+ private:
+  void uploadNmd(const NmdVolume& nmd);
+
+  std::shared_ptr<const NmdVolume> nmd_;  // what the texture holds
+  gl::Texture texture_;
+  gl::Buffer terms_, spans_, widgetRules_;
+  std::vector<glm::vec4> termContents_;
+  std::vector<glm::ivec2> spanContents_;
+  std::vector<int> widgetRuleContents_;
+};
+
+}  // namespace easel

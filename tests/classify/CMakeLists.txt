@@ -1,0 +1,20 @@
+# tests/classify: neighbourhood meta-data and spatial conditions.
+
+# NMD layout, block averages, quantisation, the cache; condition formulas and TF documents; the
+# internal-air share and block-size figures on the air-pocket phantom (no GL).
+easel_add_test(NAME easel_classify_tests
+  SOURCES nmd_test.cpp condition_program_test.cpp conditions_json_test.cpp internal_air_test.cpp
+  LIBS easel_classify LABELS unit)
+
+# Spatial conditions on the GPU against the CPU reference; the shader keys they produce; goldens
+# of the air-pocket phantom.
+easel_add_test(NAME easel_classify_gpu_tests
+  SOURCES conditions_gpu_test.cpp conditions_golden_test.cpp conditions_golden.cpp
+          ${CMAKE_SOURCE_DIR}/tests/raycast/gpu_fixture.cpp
+  LIBS easel_renderer LABELS gpu)
+
+# The same on a real CT angiography crop (shared data).
+easel_add_test(NAME easel_classify_data_tests
+  SOURCES conditions_data_test.cpp conditions_golden.cpp
+          ${CMAKE_SOURCE_DIR}/tests/raycast/gpu_fixture.cpp
+  LIBS easel_renderer LABELS data)

@@ -1,0 +1,77 @@
+#include "tf/spatial_conditions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "data/error.h"
+
+namespace easel {
+
+const char* deEmphasisName(DeEmphasis m) {
+  switch (m) {
+    case DeEmphasis::Opacity:
+      return "opacity";
+    case DeEmphasis::Saturation:
+      return "saturation";
+    case DeEmphasis::Both:
+      return "both";
+  }
+  return "opacity";
+}
+
+bool deEmphasisFromName(const std::string& name, DeEmphasis* out) {
+  for (DeEmphasis m : {DeEmphasis::Opacity, DeEmphasis::Saturation, DeEmphasis::Both})
+    if (name == deEmphasisName(m)) {
+      *out = m;
+      return true;
+    }
+  return false;
+}
+
+const char* conditionAndName(ConditionAnd a) { return a == ConditionAnd::Min ? "min" : "product"; }
+
+bool conditionAndFromName(const std::string& name, ConditionAnd* out) {
+  for (ConditionAnd a : {ConditionAnd::Min, ConditionAnd::Product})
+    if (name == conditionAndName(a)) {
+      *out = a;
+      return true;
+    }
+  return false;
+}
+
+std::vector<std::string> SpatialConditions::materials() const {
+  std::set<std::string> all;
+  for (const SpatialRule& r : rules)
+    for (const std::string& m : r.materials()) all.insert(m);
+  return {all.begin(), all.end()};
+}
+
+void SpatialConditions::validate(const std::string& where) const {
+  std::set<std::string> subjects;
+  for (const SpatialRule& r : rules)
+    if (!subjects.insert(r.subject).second)
+      throw Error(where + ": two rules condition '" + r.subject +
+                  "'; write them as one rule joined by 'and' or 'or'");
+  if (rules.size() > std::size_t(kMaxConditionRules))
+    throw Error(where + ": " + std::to_string(rules.size()) + " rules, at most " +
+                std::to_string(kMaxConditionRules) + " (one per conditioned label) are supported");
+  const std::vector<std::string> m = materials();
+  if (m.size() > std::size_t(kMaxConditionMaterials)) {
+    std::string list;
+    for (const auto& s : m) list += (list.empty() ? "" : ", ") + s;
+    throw Error(where + ": the rules reference " + std::to_string(m.size()) + " materials (" +
+                list + "); at most " + std::to_string(kMaxConditionMaterials) +
+                " fit the neighbourhood meta-data of one frame");
+  }
+  if (nmd.blockSize < kMinNmdBlock || nmd.blockSize > kMaxNmdBlock || nmd.blockSize % 2 != 0)
+    throw Error(where + ": block size " + std::to_string(nmd.blockSize) +
+                " must be even and within [" + std::to_string(kMinNmdBlock) + ", " +
+                std::to_string(kMaxNmdBlock) + "] voxels");
+  if (!(minOpacity >= 0.0 && minOpacity <= 1.0))
+    throw Error(where + ": min_opacity must be within [0, 1]");
+  if (!(rampWidth >= 0.0 && rampWidth <= 1.0))
+    throw Error(where + ": ramp_width must be within [0, 1]");
+}
+
+}  // namespace easel
