@@ -33,7 +33,8 @@ ConditionProgram ConditionProgram::compile(const SpatialConditions& c) {
 }
 
 double conditionRamp(double v, double lo, double hi) {
-  if (!(hi > lo)) return v >= lo ? 1.0 : 0.0;
+  // Zero width: a step, strict like the '>' it is written with ("> 0" needs some presence).
+  if (!(hi > lo)) return v > lo ? 1.0 : 0.0;
   if (!(v > lo)) return 0.0;  // also NaN: an unknown presence satisfies nothing
   const double x = std::min(1.0, (v - lo) / (hi - lo));
   return x * x * (3.0 - 2.0 * x);

@@ -4,7 +4,7 @@
 // both sides apply one set of formulas:
 //   term    c_t = ramp(nmd[channel]) or 1 - ramp(...) when negated,
 //           ramp(v) = smoothstep(lo, hi, v), lo/hi = threshold -/+ rampWidth / 2 clamped to [0, 1]
-//           (a step at the threshold when they meet);
+//           (a strict step, v > threshold, when they meet);
 //   clause  min (or product) of its terms;
 //   rule    max of its clauses;
 //   widget  of the rule's subject label: de-emphasised by the rule's factor

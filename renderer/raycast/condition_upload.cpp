@@ -74,7 +74,7 @@ void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key, Raycas
   p.nmdMap = glm::vec4(1.0f / float(g.options.stride()), float(g.firstCentre()),
                        float(program.minOpacity), 0.0f);
   if (key.tfSource == TfSource::GroupTables) {
-    // Widened by a float ulp or so at each end: the shader compares float values.
+    // Widened a little at each end: the shader compares float values.
     const glm::dvec2 span = job.conditionTables().conditionedSpan();
     const double m = std::numeric_limits<float>::max();
     auto widen = [&](double v, double dir) {

@@ -112,7 +112,8 @@ glm::dvec4 preClassify(const RenderJob& job, const Prepared& prep, const glm::dv
   return glm::dvec4(c.a > 0.0 ? glm::dvec3(c) / c.a : glm::dvec3(0.0), c.a);
 }
 
-RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
+RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
+                const SampleObserver* observer = nullptr) {
   const Volume& vol = *job.volume;
   const Kernel kernel = job.settings.kernel;
   const Classification mode = job.settings.classification;
@@ -167,6 +168,7 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
     glm::dvec3 rgb(c);
     if (job.settings.shading) rgb = shadeHeadlight(rgb, gw, ray.dir, sp);
     colour += (1.0 - alpha) * a * rgb;
+    if (observer) (*observer)(p, (1.0 - alpha) * a);
     alpha += (1.0 - alpha) * a;
     if (alpha >= 0.5 && !std::isfinite(r.depth)) r.depth = t;
     if (alpha >= ert) break;
@@ -179,6 +181,11 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray) {
 
 RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay) {
   return trace(job, prepare(job), worldRay);
+}
+
+RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay,
+                            const SampleObserver& observer) {
+  return trace(job, prepare(job), worldRay, &observer);
 }
 
 Image renderRays(const Camera& camera, const RenderSettings& settings,

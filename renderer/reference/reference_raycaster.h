@@ -25,6 +25,12 @@ struct RayResult {
   std::uint64_t samples = 0;
 };
 RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay);
+// The same, telling `observer` about every composited sample: its index-space position and the
+// opacity it adds to the pixel, (1 - A) * a (they sum to the ray's opacity). For measures of
+// where a picture's opacity comes from (tests/classify/rendered_air_test.cpp).
+using SampleObserver = std::function<void(const glm::dvec3& index, double addedOpacity)>;
+RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay,
+                            const SampleObserver& observer);
 
 // The pixel loop every CPU reference shares: each pixel's ray through `traceRay`, then the
 // background, on up to `threads` workers (0: hardware concurrency), rows handed out in order.

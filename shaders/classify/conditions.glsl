@@ -14,7 +14,7 @@ layout(std430, binding = 9) readonly buffer WidgetRules { int widgetRules[]; };
 float ruleFactors[CONDITION_RULES];
 
 float conditionRamp(float v, float lo, float hi) {
-  if (!(hi > lo)) return v >= lo ? 1.0 : 0.0;
+  if (!(hi > lo)) return v > lo ? 1.0 : 0.0;  // strict, as in tf/condition_program.cpp
   float x = clamp((v - lo) / (hi - lo), 0.0, 1.0);
   return x * x * (3.0 - 2.0 * x);
 }

@@ -18,3 +18,8 @@ easel_add_test(NAME easel_classify_data_tests
   SOURCES conditions_data_test.cpp conditions_golden.cpp
           ${CMAKE_SOURCE_DIR}/tests/raycast/gpu_fixture.cpp
   LIBS easel_renderer LABELS data)
+
+# The internal-air share as rendered: composited opacity attributed by ground truth (CPU
+# reference, no GL).
+easel_add_test(NAME easel_classify_reference_tests SOURCES rendered_air_test.cpp
+  LIBS easel_renderer LABELS unit)

@@ -18,8 +18,12 @@ TEST(ConditionRamp, SmoothBetweenItsEndsAndAStepWhenTheyMeet) {
   EXPECT_DOUBLE_EQ(conditionRamp(0.2, 0.1, 0.3), 0.5);
   EXPECT_EQ(conditionRamp(0.3, 0.1, 0.3), 1.0);
   EXPECT_EQ(conditionRamp(1.0, 0.1, 0.3), 1.0);
-  EXPECT_EQ(conditionRamp(0.19999, 0.2, 0.2), 0.0);  // zero width: a step at the threshold
-  EXPECT_EQ(conditionRamp(0.2, 0.2, 0.2), 1.0);
+  // Zero width: a strict step at the threshold, as "> t" reads.
+  EXPECT_EQ(conditionRamp(0.2, 0.2, 0.2), 0.0);
+  EXPECT_EQ(conditionRamp(0.20001, 0.2, 0.2), 1.0);
+  EXPECT_EQ(conditionRamp(0.0, 0.0, 0.0), 0.0);  // "near blood > 0" needs some blood
+  EXPECT_EQ(conditionRamp(1.0, 1.0, 1.0), 0.0);  // "> 1" can never be met
+  EXPECT_EQ(conditionRamp(1.0, 0.95, 1.0), 1.0);  // a ramp clamped at full presence
   EXPECT_EQ(conditionRamp(std::nan(""), 0.1, 0.3), 0.0);  // NaN never satisfies a condition
   // Monotone: a larger presence never satisfies a `near` term less.
   double last = 0.0;
