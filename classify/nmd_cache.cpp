@@ -53,7 +53,8 @@ std::shared_ptr<const NmdVolume> NmdCache::update(const Volume& volume, const Tr
     grid_ = grid;
   }
   const MaterialClassifiers classifiers(tf);
-  const bool integer = volume.type() != VoxelType::F32;
+  // Exact comparison through the per-stored-value table where there is one.
+  const bool integer = volume.type() != VoxelType::F32 && !classifiers.usesGradient();
   const std::string shapes = integer ? std::string() : widgetShapes(tf);
   const std::vector<std::string> materials = tf.conditions.materials();
   std::vector<const std::vector<std::uint8_t>*> ordered;

@@ -4,8 +4,9 @@
 // only the materials whose classifier response changed. For integer volumes that response is
 // compared exactly, as P(C_m | value) at every stored value, so editing a widget that does not
 // change P for a material (its colour, or a shape where that material's likelihood is 0 and no
-// normalisation is involved) recomputes nothing for it; for float volumes the labelled widgets'
-// shapes are compared (any change to them recomputes every material).
+// normalisation is involved) recomputes nothing for it; for float volumes and classifiers over
+// (value, gradient magnitude) the labelled widgets' shapes are compared (any change to them
+// recomputes every material).
 #include <chrono>
 #include <cstdint>
 #include <map>

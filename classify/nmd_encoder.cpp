@@ -5,6 +5,9 @@
 #include <limits>
 #include <thread>
 
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
 #include "data/error.h"
 #include "tf/labels.h"
 
@@ -96,8 +99,8 @@ std::vector<float> storedValueProbabilities(const Volume& volume,
                                             const MaterialClassifiers& classifiers,
                                             const std::string& material) {
   checkScalar(volume);
-  if (volume.type() == VoxelType::F32)
-    throw Error("per-stored-value probabilities exist for integer volumes only");
+  if (volume.type() == VoxelType::F32 || classifiers.usesGradient())
+    throw Error("per-stored-value probabilities exist for integer volumes and 1D classifiers only");
   const int label = labelIndex(classifiers, material);
   const ValueRange r = volume.storedRange();
   const long long lo = std::llround(r.min), hi = std::llround(r.max);
@@ -108,12 +111,54 @@ std::vector<float> storedValueProbabilities(const Volume& volume,
   return table;
 }
 
+std::vector<float> gradientMagnitudes(const Volume& volume) {
+  checkScalar(volume);
+  const auto& d = volume.dims();
+  const glm::dmat3 toWorld = glm::transpose(glm::inverse(glm::dmat3(volume.voxelToWorld)));
+  std::vector<float> g(volume.voxelCount());
+  parallelFor(d[2], 0, [&](int k) {
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) {
+        // Clamp to edge, as the renderers reconstruct: a face voxel's outer neighbour is itself.
+        auto at = [&](int x, int y, int z) {
+          return volume.value(std::clamp(x, 0, d[0] - 1), std::clamp(y, 0, d[1] - 1),
+                              std::clamp(z, 0, d[2] - 1));
+        };
+        const glm::dvec3 gi(0.5 * (at(i + 1, j, k) - at(i - 1, j, k)),
+                            0.5 * (at(i, j + 1, k) - at(i, j - 1, k)),
+                            0.5 * (at(i, j, k + 1) - at(i, j, k - 1)));
+        g[(std::size_t(k) * std::size_t(d[1]) + std::size_t(j)) * std::size_t(d[0]) +
+          std::size_t(i)] = float(glm::length(toWorld * gi));  // NaN next to a NaN voxel
+      }
+  });
+  return g;
+}
+
 std::vector<float> materialProbabilities(const Volume& volume,
                                          const MaterialClassifiers& classifiers,
                                          const std::string& material) {
   checkScalar(volume);
   const std::size_t n = volume.voxelCount();
   std::vector<float> p(n);
+  if (classifiers.usesGradient()) {
+    // Over (value, gradient magnitude): evaluated per voxel, the gradient from central
+    // differences one voxel apart (world units), as the renderers form it at voxel centres.
+    const int label = labelIndex(classifiers, material);
+    const std::vector<float> g = gradientMagnitudes(volume);
+    const auto& d = volume.dims();
+    parallelFor(d[2], 0, [&](int k) {
+      const std::size_t slice = std::size_t(d[0]) * std::size_t(d[1]);
+      for (std::size_t i = std::size_t(k) * slice; i < std::size_t(k + 1) * slice; ++i) {
+        const int x = int(i % std::size_t(d[0]));
+        const int y = int((i / std::size_t(d[0])) % std::size_t(d[1]));
+        const double v = volume.value(x, y, k);
+        p[i] = std::isfinite(v) && std::isfinite(g[i])
+                   ? float(classifiers.probabilities(v, g[i])[std::size_t(label) + 1])
+                   : std::numeric_limits<float>::quiet_NaN();
+      }
+    });
+    return p;
+  }
   if (volume.type() == VoxelType::F32) {
     const int label = labelIndex(classifiers, material);
     const float* v = volume.as<float>();
@@ -126,6 +171,8 @@ std::vector<float> materialProbabilities(const Volume& volume,
   }
   const std::vector<float> table = storedValueProbabilities(volume, classifiers, material);
   const long long lo = std::llround(volume.storedRange().min);
+  // One thread: the lookup is bound by memory (writing the 4-byte results), and splitting it
+  // over two threads measured no faster here.
   auto fill = [&](const auto* v) {
     for (std::size_t i = 0; i < n; ++i) p[i] = table[std::size_t(v[i] - lo)];
   };

@@ -13,12 +13,15 @@
 namespace easel {
 
 // P(C_m | y) of the material with this canonical label, per voxel (x fastest); NaN where the
-// voxel is not finite. Throws easel::Error when the function has no such label or the volume
+// voxel is not finite. For classifiers over (value, gradient magnitude), y is both at the voxel. Throws easel::Error when the function has no such label or the volume
 // has several components.
 std::vector<float> materialProbabilities(const Volume& volume,
                                          const MaterialClassifiers& classifiers,
                                          const std::string& material);
-// For integer volumes: P(C_m | value(stored)) for every stored value from the stored range's
+// |gradient| in value units per mm at each voxel: central differences one voxel apart, clamped
+// at the faces, mapped to world by the inverse transpose (NaN next to a non-finite voxel).
+std::vector<float> gradientMagnitudes(const Volume& volume);
+// For integer volumes and 1D classifiers: P(C_m | value(stored)) for every stored value from the stored range's
 // minimum to its maximum (the exact per-voxel answer, and the material's signature in the cache).
 std::vector<float> storedValueProbabilities(const Volume& volume,
                                             const MaterialClassifiers& classifiers,

@@ -49,7 +49,7 @@ PreIntegrationTable RenderJob::preIntegrationTable() const {
 void RenderJob::checkSupported() const {
   const bool widgets = !tf.widgets().empty();
   const std::string name = tf.name().empty() ? "the transfer function" : "'" + tf.name() + "'";
-  if (settings.tfEvaluation == TfEvaluation::Analytic && !widgets)
+  if (analyticEvaluation() && !widgets)
     throw Error("analytic transfer-function evaluation needs the function's widgets; this job "
                 "has only a table (use tf_evaluation \"table\")");
   if (tf.axes() == WidgetAxes::TwoChannels)
@@ -76,9 +76,6 @@ void RenderJob::checkSupported() const {
 
 void RenderJob::checkConditions(const std::string& name) const {
   tf.conditions.validate(name + "'s spatial conditions");
-  if (tf.is2D())
-    throw Error(name + " has spatial conditions and is 2D; neighbourhood meta-data is computed "
-                "from 1D classifiers only (remove the conditions or the 2D widgets)");
   if (settings.classification != Classification::Post)
     throw Error(name + " has spatial conditions, which act on each widget's contribution after "
                 "reconstruction: use classification \"post\"");

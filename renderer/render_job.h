@@ -50,7 +50,10 @@ struct RenderJob {
   // Spatial conditions act on each widget's contribution, which one table has already combined:
   // a conditioned function is evaluated per widget (analytic) or through per-group tables
   // (tf/condition_tables.h; table evaluation, the default).
-  bool analyticEvaluation() const { return settings.tfEvaluation == TfEvaluation::Analytic; }
+  // A conditioned 2D function has no group tables (they are 1D): it is evaluated per widget.
+  bool analyticEvaluation() const {
+    return settings.tfEvaluation == TfEvaluation::Analytic || (conditioned() && tf.is2D());
+  }
   bool groupTables() const { return conditioned() && !analyticEvaluation(); }
   // The group tables over the 1D table's domain, settings.tfTableSize entries, not corrected
   // (correction follows the de-emphasis, per sample).
@@ -80,8 +83,8 @@ struct RenderJob {
   // Throws easel::Error for combinations that do not exist, saying what to change: analytic or
   // 2D evaluation without the function's widgets, pre-integration of a 2D function, pre-
   // classification with the cubic kernel or of a 2D function, two-channel functions (their
-  // volumes come with dual-energy support); spatial conditions other than post-classified,
-  // 1D, with the NMD of their materials over this volume.
+  // volumes come with dual-energy support); spatial conditions other than post-classified
+  // with the NMD of their materials over this volume.
   void checkSupported() const;
 
  private:

@@ -35,6 +35,12 @@ MaterialClassifiers::MaterialClassifiers(const TransferFunction& tf)
   }
 }
 
+bool MaterialClassifiers::usesGradient() const {
+  for (const Member& m : members_)
+    if (widgets_[m.widget].is2D()) return true;
+  return false;
+}
+
 int MaterialClassifiers::indexOf(const std::string& label) const {
   const auto it = std::lower_bound(labels_.begin(), labels_.end(), label);
   return (it != labels_.end() && *it == label) ? int(it - labels_.begin()) : -1;

@@ -23,6 +23,8 @@ class MaterialClassifiers {
 
   // Labels in the order of likelihoods() / probabilities() (index i <-> class i + 1).
   const std::vector<std::string>& labels() const { return labels_; }
+  // Whether a likelihood depends on the second attribute (a labelled 2D widget).
+  bool usesGradient() const;
   // -1 when the function has no widget with this label.
   int indexOf(const std::string& label) const;
 

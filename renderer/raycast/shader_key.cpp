@@ -92,7 +92,7 @@ ShaderKey shaderKeyFor(const RenderJob& job) {
     k.tfSource = TfSource::GroupTables;
     k.additive = tf.combineRule() == CombineRule::Additive;
     k.opacityPerSample = true;  // the factors come after the lookup; correction after them
-  } else if (s.tfEvaluation == TfEvaluation::Analytic) {
+  } else if (job.analyticEvaluation()) {
     k.tfSource = TfSource::Analytic;
     k.additive = tf.combineRule() == CombineRule::Additive;
     for (const Widget& w : tf.widgets())

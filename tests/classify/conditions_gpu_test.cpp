@@ -91,6 +91,28 @@ TEST_F(ConditionsGpu, SeveralRulesMaterialsAndConjunctionsMatchTheReference) {
   }
 }
 
+TEST_F(ConditionsGpu, GradientFunctionsAreConditionedPerWidget) {
+  // A 2D widget over (value, gradient magnitude) shows the walls between materials; the rule
+  // keeps the walls near blood. Its classifier sees the gradient at each voxel.
+  const Volume v = test::pocketVolume();
+  std::vector<Widget> w = test::airTissueBloodTf().widgets();
+  Widget wall = test::makeWidget(WidgetShape::Rectangle, {-900, 250, 40, 1e4}, {0.9, 0.9, 0.3},
+                                 0.3, WidgetAxes::ValueGradient);
+  wall.label = "wall";
+  w.push_back(wall);
+  const TransferFunction tf = test::withRules(TransferFunction(w, CombineRule::MaxOpacity, "walls"),
+                                              {"wall near blood > 0.2"});
+  NmdCache cache;
+  const RenderJob job = pocketJob(v, tf, cache);
+  ASSERT_TRUE(job.analyticEvaluation());  // no group tables in 2D
+  GpuRaycaster gpu;
+  RaycastStats stats;
+  gpu.render(job, &stats);
+  EXPECT_EQ(stats.key.tfSource, TfSource::Analytic);
+  EXPECT_TRUE(stats.key.tfUsesGradient);
+  expectMatchesReference(job, "gradient");
+}
+
 TEST_F(ConditionsGpu, BricksWhereNoRuleCanBeMetAreSkipped) {
   // Outer air under "air near blood": the NMD over those bricks shows no blood, so the air
   // widget is transparent there and nothing else is visible; the picture does not change.

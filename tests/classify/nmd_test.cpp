@@ -249,6 +249,30 @@ TEST(NmdCache, RecomputesOnlyTheMaterialsWhoseClassifierChanged) {
   EXPECT_EQ(cache.update(v, test::airBloodBoneTf(), 2), nullptr);
 }
 
+TEST(NmdEncoder, GradientClassifiersSeeTheGradientAtEachVoxel) {
+  // v = 3 i HU with 1.5 mm voxels along x: 2 HU/mm inside, 1 HU/mm at the two faces (clamped
+  // central differences are one-sided and halved there).
+  Volume v({8, 3, 3}, VoxelType::I16);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 8; ++i) v.setStored(i, j, k, 3 * i);
+  v.setGeometry({1.5, 1.0, 1.0}, {0, 0, 0}, glm::dmat3(1.0));
+  const std::vector<float> g = gradientMagnitudes(v);
+  EXPECT_FLOAT_EQ(g[3], 2.0f);
+  EXPECT_FLOAT_EQ(g[0], 1.0f);
+  EXPECT_FLOAT_EQ(g[7], 1.0f);
+  Widget edge = test::makeWidget(WidgetShape::Rectangle, {-10, 100, 1.5, 2.5}, {1, 1, 1}, 0.5,
+                                 WidgetAxes::ValueGradient);
+  edge.label = "edge";
+  const TransferFunction tf({edge}, CombineRule::MaxOpacity, "edges");
+  const std::vector<float> p = materialProbabilities(v, MaterialClassifiers(tf), "edge");
+  EXPECT_EQ(p[3], 1.0f);
+  EXPECT_EQ(p[0], 0.0f);
+  EXPECT_EQ(p[7], 0.0f);
+  EXPECT_HAS(test::errorOf([&] { storedValueProbabilities(v, MaterialClassifiers(tf), "edge"); }),
+             "1D classifiers only");
+}
+
 TEST(NmdCache, FloatVolumesCompareTheWidgetShapes) {
   Volume v({8, 8, 8}, VoxelType::F32);
   for (int i = 0; i < 8; ++i) v.setStored(i, 0, 0, 300.0);
