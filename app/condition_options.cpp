@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "data/error.h"
+#include "fusion/render/fused_frame.h"
 
 namespace easel::app {
 
@@ -20,13 +21,19 @@ void addConditionOptions(CLI::App& cmd, ConditionOptions& o) {
   cmd.add_flag("--no-overlap", o.noOverlap, "NMD blocks without half overlap");
 }
 
-void applyConditionOptions(const ConditionOptions& o, Frame& frame) {
+void refuseConditionOptionsForFusion(const ConditionOptions& o, const Scene& scene) {
+  if (o.given() && needsFusion(scene))
+    throw Error("--rule conditions the single-volume renderer's function; this scene is drawn by "
+                "the fused renderer, which does not take spatial conditions");
+}
+
+void applyConditionOptions(const ConditionOptions& o, TransferFunction& tf) {
   if (!o.given()) return;
-  SpatialConditions c = frame.transferFunction.conditions;
+  SpatialConditions c = tf.conditions;
   if (!o.rules.empty()) {
     c.rules.clear();
     for (const std::string& text : o.rules)
-      c.rules.push_back(parseSpatialRule(text, frame.transferFunction.labels(), "--rule"));
+      c.rules.push_back(parseSpatialRule(text, tf.labels(), "--rule"));
   }
   if (c.rules.empty())
     throw Error(
@@ -37,7 +44,7 @@ void applyConditionOptions(const ConditionOptions& o, Frame& frame) {
   if (o.blockSize) c.nmd.blockSize = *o.blockSize;
   if (o.noOverlap) c.nmd.overlap = false;
   c.validate("the command line's spatial conditions");
-  setSpatialConditions(frame, std::move(c));
+  tf.conditions = std::move(c);
 }
 
 }  // namespace easel::app

@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/frame_setup.h"
+#include "data/scene/scene.h"
+#include "tf/transfer_function.h"
 
 namespace CLI {
 class App;
@@ -25,7 +26,11 @@ struct ConditionOptions {
 };
 
 void addConditionOptions(CLI::App& cmd, ConditionOptions& o);
-// Applies them to the frame's function and recomputes its NMD; easel::Error naming the option.
-void applyConditionOptions(const ConditionOptions& o, Frame& frame);
+// The options condition the single-volume renderer's function: refused (easel::Error) for a
+// scene the fused renderer draws, before anything is loaded.
+void refuseConditionOptionsForFusion(const ConditionOptions& o, const Scene& scene);
+// Applies them to the function (a FunctionAdjustment for prepareFrame, so the NMD is computed
+// for the final rules only); easel::Error naming the option.
+void applyConditionOptions(const ConditionOptions& o, TransferFunction& tf);
 
 }  // namespace easel::app

@@ -89,8 +89,8 @@ void printNmd(const NmdVolume& nmd, const NmdUpdateStats& update) {
 }
 
 RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
-  Frame frame = prepareFrame(scene);
-  applyConditionOptions(o.conditions, frame);
+  Frame frame =
+      prepareFrame(scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); });
   for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
 
   RenderResult r;
@@ -203,9 +203,7 @@ void run(const RenderOptions& o) {
   if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
 
   refuseToOverwriteInputs(scene, output);
-  if (o.conditions.given() && needsFusion(scene))
-    throw Error("--rule conditions the single-volume renderer's function; this scene is drawn by "
-                "the fused renderer, which does not take spatial conditions");
+  refuseConditionOptionsForFusion(o.conditions, scene);
   const RenderResult r = needsFusion(scene) ? renderFused(o, scene) : renderSingle(o, scene);
   const Image& image = r.image;
   writeImage(image, output);

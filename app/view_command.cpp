@@ -16,7 +16,6 @@
 #include "app/commands.h"
 #include "app/condition_options.h"
 #include "app/options.h"
-#include "data/error.h"
 #include "data/io/load_volume.h"
 #include "fusion/render/fused_frame.h"
 #include "fusion/render/fused_raycaster.h"
@@ -59,16 +58,15 @@ void run(const ViewOptions& o) {
   applyTransferFunctionFile(o.common, scene);
   applyCommonOptions(o.common, scene.render);
   if (o.common.size.empty()) scene.render.width = scene.render.height = 512;
+  refuseConditionOptionsForFusion(o.conditions, scene);
   // What the window draws, behind one call: the single-volume raycaster, or the fused one for
   // scenes with several visible volumes or meshes.
   std::unique_ptr<Frame> single;
   std::unique_ptr<FusedFrame> fused;
   if (needsFusion(scene)) fused = std::make_unique<FusedFrame>(prepareFusedFrame(scene));
-  else single = std::make_unique<Frame>(prepareFrame(scene));
-  if (single) applyConditionOptions(o.conditions, *single);
-  else if (o.conditions.given())
-    throw Error("--rule conditions the single-volume renderer's function; this scene is drawn by "
-                "the fused renderer, which does not take spatial conditions");
+  else
+    single = std::make_unique<Frame>(prepareFrame(
+        scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); }));
   RenderSettings& settings = fused ? fused->job.settings : single->job.settings;
   Camera& camera = fused ? fused->job.camera : single->job.camera;
   auto ctx = gl::createWindowContext(settings.width, settings.height, "Easel - " + o.input, true);

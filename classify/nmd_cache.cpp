@@ -70,8 +70,11 @@ std::shared_ptr<const NmdVolume> NmdCache::update(const Volume& volume, const Tr
       fresh = fresh && shapes == ch.widgetSignature;
     }
     if (!fresh) {
+      // For integer volumes the signature is the per-stored-value table: looked up, not rebuilt.
       ch.values =
-          quantiseNmd(blockAverages(materialProbabilities(volume, classifiers, m), grid, threads));
+          quantiseNmd(blockAverages(integer ? probabilitiesFromStoredValues(volume, signature)
+                                            : materialProbabilities(volume, classifiers, m),
+                                    grid, threads));
       ch.signature = std::move(signature);
       ch.widgetSignature = shapes;
       ++stats_.materialsComputed;

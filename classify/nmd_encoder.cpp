@@ -169,7 +169,14 @@ std::vector<float> materialProbabilities(const Volume& volume,
                  : std::numeric_limits<float>::quiet_NaN();
     return p;
   }
-  const std::vector<float> table = storedValueProbabilities(volume, classifiers, material);
+  return probabilitiesFromStoredValues(volume,
+                                       storedValueProbabilities(volume, classifiers, material));
+}
+
+std::vector<float> probabilitiesFromStoredValues(const Volume& volume,
+                                                 const std::vector<float>& table) {
+  const std::size_t n = volume.voxelCount();
+  std::vector<float> p(n);
   const long long lo = std::llround(volume.storedRange().min);
   // One thread: the lookup is bound by memory (writing the 4-byte results), and splitting it
   // over two threads measured no faster here.

@@ -26,6 +26,10 @@ std::vector<float> gradientMagnitudes(const Volume& volume);
 std::vector<float> storedValueProbabilities(const Volume& volume,
                                             const MaterialClassifiers& classifiers,
                                             const std::string& material);
+// The per-voxel probabilities that table gives (what materialProbabilities returns for integer
+// volumes and 1D classifiers).
+std::vector<float> probabilitiesFromStoredValues(const Volume& volume,
+                                                 const std::vector<float>& table);
 
 // Block averages of `perVoxel` (NaN entries excluded from both sums and counts; a block with no
 // finite voxel averages 0), in [0, 1], blockCount() of them, x fastest. `threads` <= 0: all cores.

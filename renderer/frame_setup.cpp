@@ -74,7 +74,7 @@ Scene sceneForInput(const std::string& input) {
   return scene;
 }
 
-Frame prepareFrame(const Scene& scene) {
+Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust) {
   if (scene.volumes.empty()) throw Error(scene.path + ": the scene has no volume to render");
   std::vector<const VolumeEntry*> visible;
   for (const VolumeEntry& v : scene.volumes)
@@ -91,6 +91,7 @@ Frame prepareFrame(const Scene& scene) {
   f.scene = scene;
   f.volume = std::make_unique<Volume>(loadSceneVolume(*visible[0]));
   f.transferFunction = resolveTransferFunction(scene, *visible[0], *f.volume);
+  if (adjust) adjust(f.transferFunction);
   f.job.volume = f.volume.get();
   f.job.camera = scene.camera ? *scene.camera : defaultCamera(*f.volume);
   f.job.settings = scene.render;

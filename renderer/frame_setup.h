@@ -2,6 +2,7 @@
 // From a scene (or a bare study path) to what the raycaster draws: the loaded volume, its
 // transfer function and a render job. The one code path the CLI, the viewer and the tests share.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -46,8 +47,13 @@ void updateConditions(Frame& frame);
 // Gives the frame's function these conditions (validated) and updates the job and its NMD.
 void setSpatialConditions(Frame& frame, SpatialConditions conditions);
 
+// A change to the resolved function before the job is built from it (rules given on the command
+// line), so that what the function determines (its table, its NMD) is computed once, for the
+// function actually drawn.
+using FunctionAdjustment = std::function<void(TransferFunction&)>;
+
 // Loads and resolves a single-volume scene. Scenes this renderer cannot draw yet (several
 // volumes, meshes) are refused with a message saying so, never drawn partially.
-Frame prepareFrame(const Scene& scene);
+Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust = {});
 
 }  // namespace easel

@@ -13,9 +13,8 @@ TfLut2D RenderJob::classificationTable2D() const {
   return opacityPerSample() ? t : t.withCorrectedOpacity(stepInUnits());
 }
 
-ConditionTables RenderJob::conditionTables() const {
-  return bakeConditionTables(tf, ConditionProgram::compile(tf.conditions), lut.lo, lut.hi,
-                             settings.tfTableSize);
+ConditionTables RenderJob::conditionTables(const ConditionProgram& program) const {
+  return bakeConditionTables(tf, program, lut.lo, lut.hi, settings.tfTableSize);
 }
 
 double RenderJob::maxOpacity(double a, double b) const {

@@ -55,9 +55,9 @@ struct RenderJob {
     return settings.tfEvaluation == TfEvaluation::Analytic || (conditioned() && tf.is2D());
   }
   bool groupTables() const { return conditioned() && !analyticEvaluation(); }
-  // The group tables over the 1D table's domain, settings.tfTableSize entries, not corrected
-  // (correction follows the de-emphasis, per sample).
-  ConditionTables conditionTables() const;
+  // The group tables of `program` (tf.conditions compiled) over the 1D table's domain,
+  // settings.tfTableSize entries, not corrected (correction follows the de-emphasis, per sample).
+  ConditionTables conditionTables(const ConditionProgram& program) const;
   double worldStep() const { return settings.step * volume->minSpacing(); }
   // The step in opacity unit distances: what opacity is corrected for.
   double stepInUnits() const { return worldStep() / opacityUnitDistance; }

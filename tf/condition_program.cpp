@@ -70,13 +70,20 @@ int ConditionProgram::ruleOf(const Widget& w) const {
   return -1;
 }
 
+double opacityScale(const ConditionProgram& program, double c) {
+  return program.mode == DeEmphasis::Saturation
+             ? 1.0
+             : program.minOpacity + (1.0 - program.minOpacity) * c;
+}
+
+glm::dvec3 desaturate(const glm::dvec3& rgb, double c) {
+  const double grey = glm::dot(rgb, kLuminance);
+  return glm::dvec3(grey) + (rgb - glm::dvec3(grey)) * c;
+}
+
 void deEmphasise(const ConditionProgram& program, double c, glm::dvec3& rgb, double& alpha) {
-  if (program.mode != DeEmphasis::Saturation)
-    alpha *= program.minOpacity + (1.0 - program.minOpacity) * c;
-  if (program.mode != DeEmphasis::Opacity) {
-    const double grey = glm::dot(rgb, kLuminance);
-    rgb = glm::dvec3(grey) + (rgb - glm::dvec3(grey)) * c;
-  }
+  alpha *= opacityScale(program, c);
+  if (program.mode != DeEmphasis::Opacity) rgb = desaturate(rgb, c);
 }
 
 double conditionedMaxOpacity(const TransferFunction& tf, const ConditionProgram& program,
@@ -86,8 +93,7 @@ double conditionedMaxOpacity(const TransferFunction& tf, const ConditionProgram&
     double a = w.maxOpacity(x0, x1);
     if (!(a > 0.0)) continue;
     const int r = program.ruleOf(w);
-    if (r >= 0 && program.mode != DeEmphasis::Saturation)
-      a *= program.minOpacity + (1.0 - program.minOpacity) * factorBounds[r];
+    if (r >= 0) a *= opacityScale(program, factorBounds[r]);
     top = std::max(top, a);
     sum += a;
   }

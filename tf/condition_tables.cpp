@@ -2,25 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/geometric.hpp>
 #include <limits>
+
+#include <glm/common.hpp>
 
 #include "data/error.h"
 
 namespace easel {
-
-namespace {
-// The entry index and fraction of `value`, clamped to the table (as TfLut::sample).
-void locate(const ConditionTables& t, double value, int& i, double& f) {
-  const double x = std::clamp((value - t.lo) / (t.hi - t.lo) * (t.n - 1), 0.0, double(t.n - 1));
-  i = std::min(int(x), t.n - 2);
-  f = x - i;
-}
-
-double deEmphasisScale(const ConditionProgram& p, double c) {
-  return p.mode == DeEmphasis::Saturation ? 1.0 : p.minOpacity + (1.0 - p.minOpacity) * c;
-}
-}  // namespace
 
 ConditionTables bakeConditionTables(const TransferFunction& tf, const ConditionProgram& program,
                                     double lo, double hi, int n) {
@@ -48,9 +36,7 @@ ConditionTables bakeConditionTables(const TransferFunction& tf, const ConditionP
 
 glm::dvec4 ConditionTables::sample(double value, const ConditionProgram& program,
                                    const double* ruleFactors, CombineRule rule) const {
-  int i = 0;
-  double f = 0.0;
-  locate(*this, value, i, f);
+  const auto [i, f] = tableCoordinate(value, lo, hi, n);
   glm::dvec3 w(0.0);
   double s = 0.0, top = 0.0;
   for (int g = 0; g < groups; ++g) {
@@ -60,13 +46,11 @@ glm::dvec4 ConditionTables::sample(double value, const ConditionProgram& program
     double t = glm::mix(double(rgba[topRow].x), double(rgba[topRow + 1].x), f);
     if (g > 0) {
       const double c = ruleFactors[g - 1];
-      const double m = deEmphasisScale(program, c);
+      const double m = opacityScale(program, c);
       ws *= m;
       t *= m;
-      if (program.mode != DeEmphasis::Opacity) {
-        const double grey = glm::dot(glm::dvec3(ws), kLuminance);
-        ws = glm::dvec4(glm::dvec3(grey) + (glm::dvec3(ws) - glm::dvec3(grey)) * c, ws.a);
-      }
+      if (program.mode != DeEmphasis::Opacity)
+        ws = glm::dvec4(desaturate(glm::dvec3(ws), c), ws.a);
     }
     w += glm::dvec3(ws);
     s += ws.a;
@@ -78,10 +62,7 @@ glm::dvec4 ConditionTables::sample(double value, const ConditionProgram& program
 
 double ConditionTables::maxOpacity(double a, double b, const ConditionProgram& program,
                                    const double* factorBounds, CombineRule rule) const {
-  int i0 = 0, i1 = 0;
-  double f = 0.0;
-  locate(*this, a, i0, f);
-  locate(*this, b, i1, f);
+  const int i0 = tableCoordinate(a, lo, hi, n).i, i1 = tableCoordinate(b, lo, hi, n).i;
   double top = 0.0, sum = 0.0;
   for (int g = 0; g < groups; ++g) {
     const std::size_t row = std::size_t(2 * g) * std::size_t(n);
@@ -90,7 +71,7 @@ double ConditionTables::maxOpacity(double a, double b, const ConditionProgram& p
       s = std::max(s, double(rgba[row + std::size_t(e)].a));
       t = std::max(t, double(rgba[row + std::size_t(n) + std::size_t(e)].x));
     }
-    const double m = g > 0 ? deEmphasisScale(program, factorBounds[g - 1]) : 1.0;
+    const double m = g > 0 ? opacityScale(program, factorBounds[g - 1]) : 1.0;
     top = std::max(top, t * m);
     sum += s * m;
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "data/enum_names.h"
 #include "data/error.h"
 
 namespace easel {
@@ -21,23 +22,18 @@ const char* deEmphasisName(DeEmphasis m) {
 }
 
 bool deEmphasisFromName(const std::string& name, DeEmphasis* out) {
-  for (DeEmphasis m : {DeEmphasis::Opacity, DeEmphasis::Saturation, DeEmphasis::Both})
-    if (name == deEmphasisName(m)) {
-      *out = m;
-      return true;
-    }
-  return false;
+  const auto m = enumFromName(
+      name, {DeEmphasis::Opacity, DeEmphasis::Saturation, DeEmphasis::Both}, deEmphasisName);
+  if (m) *out = *m;
+  return m.has_value();
 }
 
 const char* conditionAndName(ConditionAnd a) { return a == ConditionAnd::Min ? "min" : "product"; }
 
 bool conditionAndFromName(const std::string& name, ConditionAnd* out) {
-  for (ConditionAnd a : {ConditionAnd::Min, ConditionAnd::Product})
-    if (name == conditionAndName(a)) {
-      *out = a;
-      return true;
-    }
-  return false;
+  const auto a = enumFromName(name, {ConditionAnd::Min, ConditionAnd::Product}, conditionAndName);
+  if (a) *out = *a;
+  return a.has_value();
 }
 
 std::vector<std::string> SpatialConditions::materials() const {

@@ -194,12 +194,14 @@ std::vector<std::string> TransferFunction::labels() const {
   return l;
 }
 
-glm::dvec4 TfLut::sample(double value) const {
-  const int n = int(rgba.size());
-  double x = (value - lo) / (hi - lo) * (n - 1);
-  x = std::clamp(x, 0.0, double(n - 1));
+TableCoordinate tableCoordinate(double value, double lo, double hi, int n) {
+  const double x = std::clamp((value - lo) / (hi - lo) * (n - 1), 0.0, double(n - 1));
   const int i = std::min(int(x), n - 2);
-  const double t = x - i;
+  return {i, x - i};
+}
+
+glm::dvec4 TfLut::sample(double value) const {
+  const auto [i, t] = tableCoordinate(value, lo, hi, int(rgba.size()));
   return glm::dvec4(rgba[std::size_t(i)]) * (1.0 - t) + glm::dvec4(rgba[std::size_t(i + 1)]) * t;
 }
 
@@ -220,10 +222,8 @@ TfLut TfLut::withCorrectedOpacity(double stepInUnits) const {
 }
 
 glm::dvec4 TfLut2D::sample(double x, double y) const {
-  const double fx = std::clamp((x - xlo) / (xhi - xlo) * (nx - 1), 0.0, double(nx - 1));
-  const double fy = std::clamp((y - ylo) / (yhi - ylo) * (ny - 1), 0.0, double(ny - 1));
-  const int i = std::min(int(fx), nx - 2), j = std::min(int(fy), ny - 2);
-  const double tx = fx - i, ty = fy - j;
+  const auto [i, tx] = tableCoordinate(x, xlo, xhi, nx);
+  const auto [j, ty] = tableCoordinate(y, ylo, yhi, ny);
   auto at = [&](int a, int b) {
     return glm::dvec4(rgba[std::size_t(b) * std::size_t(nx) + std::size_t(a)]);
   };

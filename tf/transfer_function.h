@@ -26,6 +26,16 @@ enum class CombineRule { MaxOpacity, Additive };
 const char* combineRuleName(CombineRule r);  // "max-opacity", "additive"
 bool combineRuleFromName(const std::string& name, CombineRule* out);
 
+// Where `value` falls in a table of n >= 2 entries spaced evenly from lo to hi: between entries
+// i and i + 1, a fraction f of the way, clamped to the table's ends. Every CPU table read
+// (TfLut, TfLut2D, tf/condition_tables.h) locates its entries here, as the shaders do in
+// shaders/tf/table_coordinate.glsl.
+struct TableCoordinate {
+  int i;
+  double f;
+};
+TableCoordinate tableCoordinate(double value, double lo, double hi, int n);
+
 // A table sampled at n evenly spaced values from `lo` to `hi` inclusive; the renderers and the
 // CPU reference both interpolate it linearly, so its discretisation is common to them.
 struct TfLut {

@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "data/error.h"
-#include "tf/condition_program.h"
 
 namespace easel {
 
@@ -40,7 +39,16 @@ void ConditionUpload::uploadNmd(const NmdVolume& nmd) {
   gl::checkError("uploading the neighbourhood meta-data");
 }
 
-void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams& p) {
+FrameConditions FrameConditions::of(const RenderJob& job, const ShaderKey& key) {
+  FrameConditions c;
+  if (!job.conditioned()) return c;
+  c.program = ConditionProgram::compile(job.tf.conditions);
+  if (key.tfSource == TfSource::GroupTables) c.tables = job.conditionTables(c.program);
+  return c;
+}
+
+void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key,
+                              const FrameConditions& conditions, RaycastParams& p) {
   p.nmdMap = glm::vec4(0.0f);
   p.nmdDims = glm::ivec4(0);
   p.conditionSpan = glm::vec4(0.0f);
@@ -54,7 +62,7 @@ void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key, Raycas
     uploadNmd(*job.nmd);
     nmd_ = job.nmd;
   }
-  const ConditionProgram program = ConditionProgram::compile(job.tf.conditions);
+  const ConditionProgram& program = conditions.program;
   std::vector<glm::vec4> terms;
   for (const ConditionTermCode& t : program.terms)
     terms.push_back(glm::vec4(float(t.lo), float(t.hi), float(t.channel), t.negated ? 1.0f : 0.0f));
@@ -75,7 +83,7 @@ void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key, Raycas
                        float(program.minOpacity), 0.0f);
   if (key.tfSource == TfSource::GroupTables) {
     // Widened a little at each end: the shader compares float values.
-    const glm::dvec2 span = job.conditionTables().conditionedSpan();
+    const glm::dvec2 span = conditions.tables.conditionedSpan();
     const double m = std::numeric_limits<float>::max();
     auto widen = [&](double v, double dir) {
       if (!std::isfinite(v)) return float(dir * m);

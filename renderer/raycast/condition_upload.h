@@ -12,13 +12,24 @@
 #include "renderer/raycast/raycast_params.h"
 #include "renderer/raycast/shader_key.h"
 #include "renderer/render_job.h"
+#include "tf/condition_program.h"
+#include "tf/condition_tables.h"
 
 namespace easel {
 
+// What a conditioned frame derives from its function, once per frame: the flattened rules and,
+// when the key samples them, the group tables. The occupancy and both uploads read them.
+struct FrameConditions {
+  ConditionProgram program;
+  ConditionTables tables;
+  static FrameConditions of(const RenderJob& job, const ShaderKey& key);
+};
+
 class ConditionUpload {
  public:
-  // Uploads what `key` needs and fills params.nmdMap / nmdDims.
-  void prepare(const RenderJob& job, const ShaderKey& key, RaycastParams& params);
+  // Uploads what `key` needs and fills params.nmdMap / nmdDims / conditionSpan.
+  void prepare(const RenderJob& job, const ShaderKey& key, const FrameConditions& conditions,
+               RaycastParams& params);
   void bind(const ShaderKey& key) const;
 
  private:

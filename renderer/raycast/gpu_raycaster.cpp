@@ -49,7 +49,8 @@ GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v) {
   return *volume_;
 }
 
-double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block) {
+double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block,
+                                     const FrameConditions& conditions) {
   if (vu.grid.dims[0] == 0 || vu.grid.block != block) {
     vu.grid = computeMinMaxGrid(*vu.volume, block);
     vu.occupancy = gl::Texture();
@@ -59,8 +60,7 @@ double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int
   if (job.conditioned()) {
     // Where the NMD shows a rule cannot be met, its widgets are (nearly) transparent: outer air
     // under "air near blood" is then skipped like empty space.
-    const ConditionProgram program = ConditionProgram::compile(job.tf.conditions);
-    const ConditionTables tables = job.groupTables() ? job.conditionTables() : ConditionTables{};
+    const ConditionProgram& program = conditions.program;
     occ = occupancyInRegions(vu.grid, [&](double a, double b, const glm::dvec3& lo,
                                           const glm::dvec3& hi) {
       double nmdMin[kMaxConditionMaterials], nmdMax[kMaxConditionMaterials];
@@ -69,8 +69,9 @@ double GpuRaycaster::uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int
       job.nmd->range(lo - 1.0, hi + 1.0, nmdMin, nmdMax);
       program.factorBounds(nmdMin, nmdMax, bounds);
       // The tables' bound covers their interpolation, as the 1D table's does.
-      return job.groupTables() ? tables.maxOpacity(a, b, program, bounds, job.tf.combineRule())
-                               : conditionedMaxOpacity(job.tf, program, bounds, a, b);
+      return job.groupTables()
+                 ? conditions.tables.maxOpacity(a, b, program, bounds, job.tf.combineRule())
+                 : conditionedMaxOpacity(job.tf, program, bounds, a, b);
     });
   } else {
     occ = occupancy(vu.grid, [&](double a, double b) { return job.maxOpacity(a, b); });
@@ -111,10 +112,11 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   if (!(s.step > 0.0)) throw Error("render step must be positive");
 
   ShaderKey key = shaderKeyFor(job);
+  const FrameConditions conditions = FrameConditions::of(job, key);
   VolumeUpload& vu = upload(vol);
   double occupiedFraction = -1.0;
   if (key.emptySpaceSkipping) {
-    occupiedFraction = uploadOccupancy(vu, job, s.skipBlock);
+    occupiedFraction = uploadOccupancy(vu, job, s.skipBlock, conditions);
     // Skipping costs every ray a brick test at each brick face, and on SIMD hardware a group of
     // rays only gains where all of them skip: with nearly every brick occupied it loses (CTA
     // crop, 95% occupied: 150 ms with it, 120 ms without). Then the frame uses the variant
@@ -130,8 +132,8 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   p.gradientToWorld = glm::mat4(glm::dmat4(glm::transpose(glm::dmat3(worldToIndex))));
   setCameraRays(p, job.camera, s.width, s.height);
   p.background = glm::vec4(s.background);
-  tf_.prepare(job, key, p);
-  conditions_.prepare(job, key, p);
+  tf_.prepare(job, key, conditions.tables, p);
+  conditions_.prepare(job, key, conditions, p);
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
   const double dt = job.worldStep();
   p.march = glm::vec4(float(dt), float(job.stepInUnits()), float(s.earlyTermination),

@@ -56,7 +56,8 @@ class GpuRaycaster {
   VolumeUpload& upload(const Volume& volume);
   // Returns the fraction of occupied bricks; keeps an occupancy texture only if skipping will be
   // used (fraction <= kSkippingPaysBelow) and frees it otherwise.
-  double uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block);
+  double uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block,
+                         const FrameConditions& conditions);
 
   shader::ProgramCache<ShaderKey> programs_{"raycast/raycast.comp.glsl"};
   std::unique_ptr<VolumeUpload> volume_;

@@ -65,16 +65,6 @@ MinMaxGrid computeMinMaxGrid(const Volume& v, int block) {
   return g;
 }
 
-std::vector<std::uint8_t> occupancy(const MinMaxGrid& g,
-                                    const std::function<double(double, double)>& maxOpacity) {
-  std::vector<std::uint8_t> occ(g.minValue.size(), 0);
-  for (std::size_t b = 0; b < occ.size(); ++b) {
-    if (g.minValue[b] > g.maxValue[b]) continue;  // only non-finite voxels: transparent
-    occ[b] = maxOpacity(g.minValue[b], g.maxValue[b]) > 0.0 ? 1 : 0;
-  }
-  return occ;
-}
-
 std::vector<std::uint8_t> occupancyInRegions(const MinMaxGrid& g,
                                              const RegionOpacityBound& maxOpacity) {
   std::vector<std::uint8_t> occ(g.minValue.size(), 0);
@@ -82,11 +72,17 @@ std::vector<std::uint8_t> occupancyInRegions(const MinMaxGrid& g,
   for (int z = 0; z < g.dims[2]; ++z)
     for (int y = 0; y < g.dims[1]; ++y)
       for (int x = 0; x < g.dims[0]; ++x, ++b) {
-        if (g.minValue[b] > g.maxValue[b]) continue;
+        if (g.minValue[b] > g.maxValue[b]) continue;  // only non-finite voxels: transparent
         const glm::dvec3 lo = glm::dvec3(x, y, z) * double(g.block) - 0.5;
         occ[b] = maxOpacity(g.minValue[b], g.maxValue[b], lo, lo + double(g.block)) > 0.0 ? 1 : 0;
       }
   return occ;
+}
+
+std::vector<std::uint8_t> occupancy(const MinMaxGrid& g,
+                                    const std::function<double(double, double)>& maxOpacity) {
+  return occupancyInRegions(
+      g, [&](double a, double b, const glm::dvec3&, const glm::dvec3&) { return maxOpacity(a, b); });
 }
 
 std::vector<std::uint8_t> occupancy(const MinMaxGrid& g, const TfLut& lut) {

@@ -54,7 +54,7 @@ void TfUpload::table1D(const TfLut& lut) {
   table1DContents_ = lut.rgba;
 }
 
-void TfUpload::groupTables(const ConditionTables& t) {
+void TfUpload::uploadGroupTables(const ConditionTables& t) {
   if (groups_ && t.rgba == groupContents_) return;
   const glm::ivec2 size(t.n, 2 * t.groups);
   if (!groups_ || size != groupSize_)
@@ -132,7 +132,8 @@ void TfUpload::preIntegration(const RenderJob& job, const TableInputs& inputs) {
   preRange_ = {t.lo, t.hi};
 }
 
-void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams& p) {
+void TfUpload::prepare(const RenderJob& job, const ShaderKey& key,
+                       const ConditionTables& groupTables, RaycastParams& p) {
   p.tfRangeY = glm::vec4(0.0f);
   p.preRange = glm::vec4(0.0f);
   p.tfInfo = glm::ivec4(0);
@@ -165,12 +166,10 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key, RaycastParams
       widgets(job.tf);
       p.tfInfo.x = int(widgetContents_.size() / 3);  // a lone placeholder record counts 0
       break;
-    case TfSource::GroupTables: {
-      const ConditionTables t = job.conditionTables();
-      groupTables(t);
-      setX(t.lo, t.hi, t.n);
+    case TfSource::GroupTables:
+      uploadGroupTables(groupTables);
+      setX(groupTables.lo, groupTables.hi, groupTables.n);
       break;
-    }
   }
   if (key.tfSource != TfSource::GroupTables) groups_ = gl::Texture(), groupContents_.clear();
   if (key.tfSource != TfSource::Table1D || key.classification == Classification::PreIntegrated)

@@ -19,7 +19,9 @@ namespace easel {
 class TfUpload {
  public:
   // Uploads what `key` needs and fills the TF fields of `params` (tfRange, tfRangeY, tfInfo).
-  void prepare(const RenderJob& job, const ShaderKey& key, RaycastParams& params);
+  // `groupTables`: a conditioned function's tables (FrameConditions), read for GroupTables keys.
+  void prepare(const RenderJob& job, const ShaderKey& key, const ConditionTables& groupTables,
+               RaycastParams& params);
   // Binds the prepared objects to the units/bindings the shaders declare.
   void bind(const ShaderKey& key) const;
 
@@ -42,7 +44,7 @@ class TfUpload {
   void table1D(const TfLut& lut);
   void table2D(const RenderJob& job, const TableInputs& inputs);
   void widgets(const TransferFunction& tf);
-  void groupTables(const ConditionTables& tables);
+  void uploadGroupTables(const ConditionTables& tables);
   void preIntegration(const RenderJob& job, const TableInputs& inputs);
 
   gl::Texture table1D_, table2D_, pre_;

@@ -50,14 +50,14 @@ Prepared prepare(const RenderJob& job) {
   p.stepInUnits = job.stepInUnits();
   p.analytic = job.analyticEvaluation();
   if (job.conditioned()) p.conditions = ConditionProgram::compile(job.tf.conditions);
-  if (job.groupTables()) p.groups = job.conditionTables();
+  if (job.groupTables()) p.groups = job.conditionTables(p.conditions);
   p.table2D = !p.analytic && job.tf.is2D();
   p.usesGradient = job.tf.axes() == WidgetAxes::ValueGradient;
   // Analytic evaluation has no table to hold corrected opacities (as in shader_key.cpp).
   // Conditions de-emphasise after the lookup: the correction has to follow them.
   p.perSample = job.opacityPerSample() || p.analytic || job.conditioned();
   if (p.table2D) p.lut2D = job.classificationTable2D();
-  else if (!p.analytic) p.lut = job.classificationTable();
+  else if (!p.analytic && !job.groupTables()) p.lut = job.classificationTable();
   if (s.classification == Classification::PreIntegrated) {
     p.perSample = false;
     p.segments = job.preIntegrationTable();

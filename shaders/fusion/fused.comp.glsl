@@ -16,6 +16,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "raycast/camera.glsl"
 #include "common/reconstruct_kernels.glsl"
 #include "tf/opacity.glsl"
+#include "tf/table_coordinate.glsl"
 #ifdef SHADING
 #include "raycast/shade.glsl"
 #endif

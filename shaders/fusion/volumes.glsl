@@ -26,14 +26,14 @@ float volumeValue(int i, vec3 p) {
   return reconstructTexel(volumeTex[i], V[i].dims.xyz, p) * V[i].valueMap.x + V[i].valueMap.y;
 }
 
-// As tf/table1d.glsl: interpolated by hand so the table is read as the CPU reference reads it.
+// Row tb.w of the table texture, read like every 1D table (tf/table_coordinate.glsl).
 vec4 classifyVolume(int i, float value) {
   vec4 tb = V[i].table;
-  float x = clamp(value * tb.y - tb.x * tb.y, 0.0, tb.z - 1.0);
-  int j = min(int(x), int(tb.z) - 2);
+  int j;
+  float f;
+  tableCoordinate(value, tb.x, tb.y, tb.z, j, f);
   int row = int(tb.w);
-  return mix(texelFetch(tfTables, ivec2(j, row), 0), texelFetch(tfTables, ivec2(j + 1, row), 0),
-             x - float(j));
+  return mix(texelFetch(tfTables, ivec2(j, row), 0), texelFetch(tfTables, ivec2(j + 1, row), 0), f);
 }
 
 #ifdef SHADING

@@ -17,6 +17,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "raycast/reconstruct.glsl"
 #include "tf/opacity.glsl"
 #include "tf/bilinear.glsl"
+#include "tf/table_coordinate.glsl"
 #ifdef SPATIAL_CONDITIONS
 #include "classify/conditions.glsl"
 #endif

@@ -4,11 +4,12 @@
 // shaders/classify/conditions.glsl computed for this sample, then combined.
 layout(binding = 5) uniform sampler2D groupTex;  // RGBA32F, n by 2 * (CONDITION_RULES + 1)
 
+// tableCoordinate: tf/table_coordinate.glsl, included by raycast.comp.glsl outside its #if
+// blocks.
 vec4 classify(float value, float y) {
-  float n = P.tfRange.w;
-  float x = clamp(value * P.tfRange.z - P.tfRange.x * P.tfRange.z, 0.0, n - 1.0);
-  int i = min(int(x), int(n) - 2);
-  float f = x - float(i);
+  int i;
+  float f;
+  tableCoordinate(value, P.tfRange.x, P.tfRange.z, P.tfRange.w, i, f);
   vec3 w = vec3(0.0);
   float s = 0.0, top = 0.0;
   for (int g = 0; g <= CONDITION_RULES; ++g) {
