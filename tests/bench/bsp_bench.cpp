@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fusion/bsp/bsp_tree.h"
+#include "tests/bench/bench_main.h"
 
 namespace easel::bench {
 namespace {
@@ -153,10 +154,5 @@ int run(int argc, char** argv) {
 }  // namespace easel::bench
 
 int main(int argc, char** argv) {
-  try {
-    return easel::bench::run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "easel_bench_bsp: error: %s\n", e.what());
-    return 1;
-  }
+  return easel::bench::benchMain("easel_bench_bsp", easel::bench::run, argc, argv);
 }

@@ -28,6 +28,7 @@
 #include "fusion/render/fused_reference.h"
 #include "fusion/render/image_intermix.h"
 #include "renderer/gl/context.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/bench_options.h"
 #include "tests/bench/peer_vtk.h"
 #include "tests/support/data_root.h"
@@ -246,10 +247,5 @@ int run(int argc, char** argv) {
 }  // namespace easel::bench
 
 int main(int argc, char** argv) {
-  try {
-    return easel::bench::run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "easel_bench_fusion: error: %s\n", e.what());
-    return 1;
-  }
+  return easel::bench::benchMain("easel_bench_fusion", easel::bench::run, argc, argv);
 }

@@ -11,16 +11,19 @@
 //
 //   easel_bench_nmd [--size 512] [--frames 5] [--cases ...] [--no-peer] [--smoke]
 #include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
-#include "bench_options.h"
+#include <nlohmann/json.hpp>
+
 #include "classify/nmd_cache.h"
 #include "classify/nmd_encoder.h"
 #include "data/io/load_volume.h"
@@ -29,6 +32,8 @@
 #include "renderer/gl/context.h"
 #include "renderer/quality/quality_ladder.h"
 #include "renderer/raycast/gpu_raycaster.h"
+#include "tests/bench/bench_main.h"
+#include "tests/bench/bench_options.h"
 #include "tests/classify/conditions_test_util.h"
 #include "tests/support/data_root.h"
 #include "tf/spatial_rules.h"
@@ -266,10 +271,5 @@ int run(int argc, char** argv) {
 }  // namespace easel::bench
 
 int main(int argc, char** argv) {
-  try {
-    return easel::bench::run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "easel_bench_nmd: error: %s\n", e.what());
-    return 1;
-  }
+  return easel::bench::benchMain("easel_bench_nmd", easel::bench::run, argc, argv);
 }

@@ -23,6 +23,7 @@
 #include "renderer/gl/context.h"
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/bench_options.h"
 #include "tests/bench/peer_vtk.h"
 #include "tests/support/data_root.h"
@@ -177,10 +178,5 @@ int run(int argc, char** argv) {
 }  // namespace easel::bench
 
 int main(int argc, char** argv) {
-  try {
-    return easel::bench::run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "easel_bench_raycast: error: %s\n", e.what());
-    return 1;
-  }
+  return easel::bench::benchMain("easel_bench_raycast", easel::bench::run, argc, argv);
 }

@@ -25,6 +25,7 @@
 #include "renderer/quality/quality_ladder.h"
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
+#include "tests/bench/bench_main.h"
 #include "tf/preintegration.h"
 #include "tf/presets.h"
 
@@ -186,10 +187,5 @@ int run(int argc, char** argv) {
 }  // namespace easel::bench
 
 int main(int argc, char** argv) {
-  try {
-    return easel::bench::run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "easel_bench_tf: error: %s\n", e.what());
-    return 1;
-  }
+  return easel::bench::benchMain("easel_bench_tf", easel::bench::run, argc, argv);
 }

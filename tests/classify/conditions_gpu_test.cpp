@@ -8,6 +8,7 @@
 #include "renderer/reference/reference_raycaster.h"
 #include "tests/classify/conditions_test_util.h"
 #include "tests/classify/pocket_volume.h"
+#include "tests/raycast/expect_close.h"
 #include "tests/raycast/gpu_fixture.h"
 
 namespace easel {
@@ -28,21 +29,6 @@ RenderJob pocketJob(const Volume& v, const TransferFunction& tf, NmdCache& cache
   return job;
 }
 
-// Float against double with the analytic path's bounds (tests/raycast/tf_modes_test.cpp).
-void expectMatchesReference(const RenderJob& job, const char* what) {
-  GpuRaycaster gpu;
-  RaycastStats stats;
-  const Image g = gpu.render(job, &stats);
-  const Image r = renderReference(job);
-  const ImageError e = compareImages(g, r);
-  ::testing::Test::RecordProperty(std::string(what) + "_rmse", std::to_string(e.rmse));
-  EXPECT_LT(e.rmse, 1e-3) << what << " (" << stats.key.name() << ")";
-  EXPECT_LT(e.maxError, 2e-2) << what;
-  EXPECT_LE(e.fractionOver1of255, 0.002) << what;
-  std::printf("[%s %s] rmse %.2e max %.2e over-1/255 %.4f\n", what, stats.key.name().c_str(),
-              e.rmse, e.maxError, e.fractionOver1of255);
-}
-
 TEST_F(ConditionsGpu, EveryModeMatchesTheReference) {
   const Volume v = test::pocketVolume();
   for (TfEvaluation eval : {TfEvaluation::Table, TfEvaluation::Analytic})
@@ -51,8 +37,8 @@ TEST_F(ConditionsGpu, EveryModeMatchesTheReference) {
       RenderJob job =
           pocketJob(v, test::withRules(test::airTissueBloodTf(), {"air near blood"}, mode), cache);
       job.settings.tfEvaluation = eval;
-      expectMatchesReference(
-          job, (std::string(tfEvaluationName(eval)) + "-" + deEmphasisName(mode)).c_str());
+      test::expectClose(job, test::kFloatBound,
+                        std::string(tfEvaluationName(eval)) + "-" + deEmphasisName(mode));
     }
 }
 
@@ -87,7 +73,7 @@ TEST_F(ConditionsGpu, SeveralRulesMaterialsAndConjunctionsMatchTheReference) {
     job.settings.shading = true;
     job.settings.emptySpaceSkipping = true;  // conditions only lower opacity: the bound holds
     job.settings.skipBlock = 4;
-    expectMatchesReference(job, conditionAndName(conj));
+    test::expectClose(job, test::kFloatBound, conditionAndName(conj));
   }
 }
 
@@ -110,7 +96,7 @@ TEST_F(ConditionsGpu, GradientFunctionsAreConditionedPerWidget) {
   gpu.render(job, &stats);
   EXPECT_EQ(stats.key.tfSource, TfSource::Analytic);
   EXPECT_TRUE(stats.key.tfUsesGradient);
-  expectMatchesReference(job, "gradient");
+  test::expectClose(job, test::kFloatBound, "gradient");
 }
 
 TEST_F(ConditionsGpu, BricksWhereNoRuleCanBeMetAreSkipped) {

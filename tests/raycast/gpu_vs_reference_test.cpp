@@ -7,31 +7,16 @@
 #include "data/error.h"
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
+#include "tests/raycast/expect_close.h"
 #include "tests/raycast/gpu_fixture.h"
 #include "tests/raycast/scenes.h"
 
 namespace easel {
 namespace {
 
+using test::expectClose;
+
 using GpuVsReference = test::GpuTest;
-
-struct Bound {
-  double rmse, maxError, fractionOver;
-};
-
-void expectClose(const RenderJob& job, Bound bound, const char* what) {
-  GpuRaycaster gpu;
-  const Image g = gpu.render(job);
-  const Image r = renderReference(job);
-  const ImageError e = compareImages(g, r);
-  ::testing::Test::RecordProperty(std::string(what) + "_rmse", std::to_string(e.rmse));
-  ::testing::Test::RecordProperty(std::string(what) + "_max", std::to_string(e.maxError));
-  EXPECT_LT(e.rmse, bound.rmse) << what;
-  EXPECT_LT(e.maxError, bound.maxError) << what;
-  EXPECT_LE(e.fractionOver1of255, bound.fractionOver) << what;
-  std::printf("[%s] rmse %.2e max %.2e over-1/255 %.4f\n", what, e.rmse, e.maxError,
-              e.fractionOver1of255);
-}
 
 // Bounds: float vs double arithmetic, and rays whose first or last sample falls on the other
 // side of the box face in float, contribute isolated pixels; everything else is ~1e-5.

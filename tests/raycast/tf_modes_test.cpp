@@ -5,6 +5,7 @@
 
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/reference/reference_raycaster.h"
+#include "tests/raycast/expect_close.h"
 #include "tests/raycast/gpu_fixture.h"
 #include "tests/raycast/scenes.h"
 #include "tests/tf/tf_test_util.h"
@@ -14,6 +15,7 @@ namespace {
 
 using TfModes = test::GpuTest;
 
+using test::expectClose;
 using test::makeWidget;
 
 // One widget of every 1D shape over the blob's values (ball 60..180, bar 220).
@@ -29,38 +31,18 @@ TransferFunction everyShape(CombineRule rule) {
                           rule, "every shape");
 }
 
-struct Bound {
-  double rmse, maxError, fractionOver;
-};
-
-void expectClose(const RenderJob& job, Bound bound, const char* what) {
-  GpuRaycaster gpu;
-  RaycastStats stats;
-  const Image g = gpu.render(job, &stats);
-  const Image r = renderReference(job);
-  const ImageError e = compareImages(g, r);
-  ::testing::Test::RecordProperty(std::string(what) + "_rmse", std::to_string(e.rmse));
-  EXPECT_LT(e.rmse, bound.rmse) << what << " (" << stats.key.name() << ")";
-  EXPECT_LT(e.maxError, bound.maxError) << what;
-  EXPECT_LE(e.fractionOver1of255, bound.fractionOver) << what;
-  std::printf("[%s %s] rmse %.2e max %.2e over-1/255 %.4f\n", what, stats.key.name().c_str(),
-              e.rmse, e.maxError, e.fractionOver1of255);
-}
-
 RenderJob jobWith(const Volume& v, const TransferFunction& tf, int size = 64) {
   RenderJob job = test::blobJob(v, size);
   setTransferFunction(job, tf);
   return job;
 }
 
-// The same bounds as the table path's (gpu_vs_reference_test.cpp): float against double.
-constexpr Bound kFloat{1e-3, 2e-2, 0.002};
 
 TEST_F(TfModes, AnalyticMaxOpacityMatchesTheReference) {
   const Volume v = test::blobVolume();
   RenderJob job = jobWith(v, everyShape(CombineRule::MaxOpacity));
   job.settings.tfEvaluation = TfEvaluation::Analytic;
-  expectClose(job, kFloat, "analytic-max");
+  expectClose(job, test::kFloatBound, "analytic-max");
 }
 
 TEST_F(TfModes, AnalyticAdditiveShadedWithSkippingMatchesTheReference) {
@@ -75,7 +57,7 @@ TEST_F(TfModes, AnalyticAdditiveShadedWithSkippingMatchesTheReference) {
 
 TEST_F(TfModes, TableOfEveryShapeMatchesTheReference) {
   const Volume v = test::blobVolume();
-  expectClose(jobWith(v, everyShape(CombineRule::MaxOpacity)), kFloat, "table-every-shape");
+  expectClose(jobWith(v, everyShape(CombineRule::MaxOpacity)), test::kFloatBound, "table-every-shape");
 }
 
 TransferFunction gradientTf() {
@@ -108,7 +90,7 @@ TEST_F(TfModes, PreClassificationMatchesTheReference) {
   const Volume v = test::blobVolume();
   RenderJob job = jobWith(v, everyShape(CombineRule::MaxOpacity));
   job.settings.classification = Classification::Pre;
-  expectClose(job, kFloat, "pre-classified-trilinear");
+  expectClose(job, test::kFloatBound, "pre-classified-trilinear");
   job.settings.kernel = Kernel::Nearest;
   job.settings.shading = true;
   expectClose(job, {2e-3, 3e-2, 0.005}, "pre-classified-nearest-shaded");
@@ -119,7 +101,7 @@ TEST_F(TfModes, PreIntegrationMatchesTheReference) {
   RenderJob job = jobWith(v, everyShape(CombineRule::MaxOpacity));
   job.settings.classification = Classification::PreIntegrated;
   job.settings.step = 1.0;
-  expectClose(job, kFloat, "pre-integrated");
+  expectClose(job, test::kFloatBound, "pre-integrated");
   job.settings.kernel = Kernel::TricubicBSpline;
   job.settings.shading = true;
   expectClose(job, {2e-3, 3e-2, 0.005}, "pre-integrated-tricubic-shaded");
