@@ -32,6 +32,14 @@ void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o) {
                  "post (default), pre (blurry baseline) or pre-integrated");
   cmd.add_option("--preintegration-size", o.preIntegrationSize,
                  "Entries per axis of the pre-integration table (2..4096)");
+  cmd.add_option("--reconstruction", o.reconstruction,
+                 "standard (default) or boundary-aware (one signal per labelled feature)");
+  cmd.add_option("--wide-kernel", o.wideKernel,
+                 "Boundary-aware kernel near boundaries: gaussian (default) or tent");
+  cmd.add_option("--wide-sigma", o.wideSigma,
+                 "Boundary-aware Gaussian kernel sigma in voxels (0..4, default 1)");
+  cmd.add_option("--wide-footprint", o.wideFootprint,
+                 "Boundary-aware wide kernel footprint: 3 (default, the 3^3 nearest voxels) or 4");
   cmd.add_option("--tf", o.tfFile,
                  "Transfer-function file for every volume (Easel JSON, ParaView colour map, "
                  "Slicer .vp)");
@@ -102,6 +110,22 @@ void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
                   ": must be 2..4096");
     s.preIntegrationSize = *o.preIntegrationSize;
   }
+  if (!o.reconstruction.empty()) {
+    const auto r = reconstructionFromName(o.reconstruction);
+    if (!r)
+      throw Error("--reconstruction '" + o.reconstruction +
+                  "': expected standard or boundary-aware");
+    s.reconstruction = *r;
+  }
+  if (!o.wideKernel.empty()) {
+    const auto k = wideKernelFromName(o.wideKernel);
+    if (!k) throw Error("--wide-kernel '" + o.wideKernel + "': expected gaussian or tent");
+    s.boundaryAware.wideKernel = *k;
+  }
+  if (o.wideSigma) s.boundaryAware.sigma = *o.wideSigma;
+  if (o.wideFootprint) s.boundaryAware.footprint = *o.wideFootprint;
+  if (!o.wideKernel.empty() || o.wideSigma || o.wideFootprint)
+    s.boundaryAware.validate("--wide-kernel/--wide-sigma/--wide-footprint");
   if (o.earlyTermination) {
     if (!(*o.earlyTermination > 0.0 && *o.earlyTermination <= 1.0))
       throw Error("--early-termination must be in (0, 1]");

@@ -26,6 +26,10 @@ struct CommonRenderOptions {
   std::optional<int> tfTableSize;
   std::string classification;
   std::optional<int> preIntegrationSize;
+  std::string reconstruction;        // standard, boundary-aware
+  std::string wideKernel;            // boundary-aware: gaussian, tent
+  std::optional<double> wideSigma;   // boundary-aware: Gaussian sigma in voxels
+  std::optional<int> wideFootprint;  // boundary-aware: 3 or 4 voxels per axis
   std::string tfFile;                // a TF file (Easel, ParaView or Slicer) for every volume
   std::string backend;
   std::optional<double> gpuBudgetMiB;

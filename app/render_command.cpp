@@ -76,6 +76,20 @@ void printAllocations() {
   std::printf("  %10zu bytes  total\n", gl::liveAllocationBytes());
 }
 
+// What boundary-aware reconstruction derived for the frame, and what it holds on the GPU.
+void printBoundaryAware(const BoundaryAwareData& data) {
+  std::string labels;
+  for (const std::string& l : data.features.labels) labels += (labels.empty() ? "" : ", ") + l;
+  std::size_t support = 0, probabilities = 0;
+  for (const NmdVolume& s : data.support) support += s.memoryBytes();
+  for (const VoxelProbabilities& p : data.probabilities) probabilities += p.texels.size();
+  const auto& g = data.support.front().grid.dims;
+  std::printf("boundary-aware reconstruction: %d features (%s); support over %dx%dx%d blocks "
+              "(%zu bytes), voxel probabilities %zu bytes, derived in %.1f ms\n",
+              data.features.count(), labels.c_str(), g[0], g[1], g[2], support, probabilities,
+              data.milliseconds);
+}
+
 void printNmd(const NmdVolume& nmd, const NmdUpdateStats& update) {
   std::string materials;
   for (const auto& m : nmd.materials) materials += (materials.empty() ? "" : ", ") + m;
@@ -125,6 +139,7 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
                     stats.key.emptySpaceSkipping ? "used"
                                                  : "left out (it only pays below 85%)");
       if (frame.job.nmd) printNmd(*frame.job.nmd, frame.nmdCache.lastUpdate());
+      if (frame.job.boundary) printBoundaryAware(*frame.job.boundary);
       std::printf("variants compiled:\n");
       for (const auto& v : raycaster.compiledVariants()) std::printf("  %s\n", v.c_str());
       printAllocations();
@@ -229,7 +244,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("render", "Render a scene, study or phantom to an image");
   cmd->add_option("input", o->input,
                   "scene.json, a volume file, a DICOM directory, or "
-                  "phantom:torso|vessels|partial-volume|air-pockets")
+                  "phantom:torso|vessels|partial-volume|air-pockets|sinus")
       ->required();
   cmd->add_option("-o,--output", o->output, "Output image (PNG)");
   cmd->add_option("--preset", o->preset, "Transfer-function preset for the volume (e.g. ct-bone)");

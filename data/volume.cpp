@@ -1,6 +1,7 @@
 #include "data/volume.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -77,7 +78,12 @@ void Volume::setStored(int i, int j, int k, double v, int c) {
     case VoxelType::F32: as<float>()[idx] = float(v); break;
   }
   statsValid_ = false;
-  ++revision_;
+  revision_ = nextRevision();
+}
+
+std::uint64_t Volume::nextRevision() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
 }
 
 glm::dvec3 Volume::spacing() const {

@@ -87,11 +87,12 @@ class Volume {
   std::size_t nonFiniteCount() const;
   void invalidateStatistics() {
     statsValid_ = false;
-    ++revision_;
+    revision_ = nextRevision();
     histograms_.clear();
   }
   // Changes whenever the voxels are known to have changed (setStored, invalidateStatistics);
-  // derived data computed at one revision is stale at another.
+  // derived data computed at one revision is stale at another. Unique across volumes too: a
+  // new volume allocated where an old one was (same address, same buffer) is still told apart.
   std::uint64_t revision() const { return revision_; }
 
   // Global and per-brick histograms of the physical values (data/volume_histograms.h), computed
@@ -118,7 +119,8 @@ class Volume {
   mutable bool statsValid_ = false;
   mutable ValueRange stored_{};
   mutable std::size_t nonFinite_ = 0;
-  std::uint64_t revision_ = 0;
+  static std::uint64_t nextRevision();
+  std::uint64_t revision_ = nextRevision();
   mutable HistogramCache histograms_;
 };
 

@@ -115,6 +115,19 @@ void updateConditions(Frame& frame) {
   } catch (const Error& e) {
     throw Error(frame.scene.path + ": " + e.what());
   }
+  updateBoundaryAware(frame);
+}
+
+void updateBoundaryAware(Frame& frame) {
+  RenderJob& job = frame.job;
+  if (!job.boundaryAware()) {
+    job.boundary.reset();
+    return;
+  }
+  const std::string name =
+      job.tf.name().empty() ? "the transfer function" : "'" + job.tf.name() + "'";
+  job.boundary = computeBoundaryAware(*job.volume, job.tf, job.settings.tfTableSize,
+                                      frame.scene.path + ": " + name);
 }
 
 }  // namespace easel

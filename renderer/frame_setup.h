@@ -42,8 +42,12 @@ struct Frame {
   NmdCache nmdCache;
 };
 
-// Recomputes (only what changed of) the job's neighbourhood meta-data for its function.
+// Recomputes (only what changed of) the job's neighbourhood meta-data for its function, and
+// its boundary-aware features and support (updateBoundaryAware).
 void updateConditions(Frame& frame);
+// The job's boundary-aware features and their support for its function and settings (none when
+// its reconstruction is standard): call after changing either.
+void updateBoundaryAware(Frame& frame);
 // Gives the frame's function these conditions (validated) and updates the job and its NMD.
 void setSpatialConditions(Frame& frame, SpatialConditions conditions);
 

@@ -71,6 +71,27 @@ void RenderJob::checkSupported() const {
   if (lut.rgba.size() < 2 && !tf.is2D())
     throw Error("render job has no transfer-function table");
   if (conditioned()) checkConditions(name);
+  if (boundaryAware()) checkBoundaryAware(name);
+}
+
+void RenderJob::checkBoundaryAware(const std::string& name) const {
+  settings.boundaryAware.validate("render settings");
+  if (settings.classification != Classification::Post)
+    throw Error("boundary-aware reconstruction classifies each feature's own signal after "
+                "reconstructing it: use classification \"post\"");
+  if (settings.kernel != Kernel::Trilinear)
+    throw Error("boundary-aware reconstruction has its own kernels (trilinear inside materials, "
+                "a wide one at boundaries): use kernel \"trilinear\"");
+  if (conditioned())
+    throw Error(name + " has spatial conditions; they are not combined with boundary-aware "
+                "reconstruction: use one or the other");
+  const int features = boundary ? boundary->features.count() : 0;
+  if (!boundary || boundary->features.n != settings.tfTableSize ||
+      boundary->support.size() != std::size_t((features + 3) / 4) ||
+      !(boundary->support.front().grid ==
+        NmdGrid::forVolume(volume->dims(), featureSupportOptions())))
+    throw Error(name + " is drawn with boundary-aware reconstruction but the job has no feature "
+                "support over this volume (compute it with computeBoundaryAware)");
 }
 
 void RenderJob::checkConditions(const std::string& name) const {

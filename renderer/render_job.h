@@ -18,6 +18,7 @@
 #include "data/camera.h"
 #include "data/scene/scene.h"
 #include "data/volume.h"
+#include "classify/boundary_aware.h"
 #include "classify/nmd.h"
 #include "tf/condition_tables.h"
 #include "tf/preintegration.h"
@@ -45,6 +46,11 @@ struct RenderJob {
   // The neighbourhood meta-data of the function's spatial conditions (tf.conditions), over this
   // volume; null when it has none. classify/nmd_cache.h computes it (prepareFrame does).
   std::shared_ptr<const NmdVolume> nmd;
+  // Boundary-aware reconstruction (settings.reconstruction): the function's features and their
+  // support over this volume; null otherwise. computeBoundaryAware derives it (prepareFrame does).
+  std::shared_ptr<const BoundaryAwareData> boundary;
+
+  bool boundaryAware() const { return settings.reconstruction == Reconstruction::BoundaryAware; }
 
   bool conditioned() const { return !tf.conditions.empty(); }
   // Spatial conditions act on each widget's contribution, which one table has already combined:
@@ -63,6 +69,11 @@ struct RenderJob {
   double stepInUnits() const { return worldStep() / opacityUnitDistance; }
   bool opacityPerSample() const {
     return settings.opacityCorrection == OpacityCorrection::PerSample;
+  }
+  // Corrections the frame makes per sample whatever the setting: after per-widget conditions,
+  // after a boundary-aware feature's validity, and where no table holds corrected opacities.
+  bool correctsPerSample() const {
+    return opacityPerSample() || analyticEvaluation() || conditioned() || boundaryAware();
   }
   // The table both renderers sample: opacities corrected per entry for this step, unless the
   // correction happens per sample.
@@ -84,11 +95,13 @@ struct RenderJob {
   // 2D evaluation without the function's widgets, pre-integration of a 2D function, pre-
   // classification with the cubic kernel or of a 2D function, two-channel functions (their
   // volumes come with dual-energy support); spatial conditions other than post-classified
-  // with the NMD of their materials over this volume.
+  // with the NMD of their materials over this volume; boundary-aware reconstruction other than
+  // post-classified and trilinear, or without its features' support over this volume.
   void checkSupported() const;
 
  private:
   void checkConditions(const std::string& name) const;
+  void checkBoundaryAware(const std::string& name) const;
 };
 
 // The job for the table resolution in `settings`: bakes `tf` (1D functions) and keeps it.

@@ -8,6 +8,7 @@
 #include "data/phantom/air_pocket_phantom.h"
 #include "data/phantom/partial_volume_phantom.h"
 #include "data/phantom/random.h"
+#include "data/phantom/sinus_phantom.h"
 #include "data/phantom/torso_phantom.h"
 #include "data/phantom/vessel_phantom.h"
 
@@ -130,7 +131,7 @@ Volume PhantomTruth::sampleMaterials() const {
 }
 
 std::vector<std::string> phantomNames() {
-  return {"torso", "vessels", "partial-volume", "air-pockets"};
+  return {"torso", "vessels", "partial-volume", "air-pockets", "sinus"};
 }
 
 std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
@@ -139,6 +140,7 @@ std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
   if (name == "vessels") return std::make_unique<VesselPhantom>(options);
   if (name == "partial-volume") return std::make_unique<PartialVolumePhantom>(options);
   if (name == "air-pockets") return std::make_unique<AirPocketPhantom>(options);
+  if (name == "sinus") return std::make_unique<SinusPhantom>(options);
   std::string names;
   for (const auto& n : phantomNames()) names += (names.empty() ? "" : ", ") + n;
   throw Error("unknown phantom '" + name + "' (known: " + names + ")");
@@ -156,5 +158,6 @@ Volume makePartialVolumePhantom(const PhantomOptions& options) {
 Volume makeAirPocketPhantom(const PhantomOptions& options) {
   return AirPocketPhantom(options).sample();
 }
+Volume makeSinusPhantom(const PhantomOptions& options) { return SinusPhantom(options).sample(); }
 
 }  // namespace easel

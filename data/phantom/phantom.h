@@ -55,7 +55,7 @@ class PhantomTruth {
   PhantomOptions options_;
 };
 
-// "torso", "vessels", "partial-volume", "air-pockets".
+// "torso", "vessels", "partial-volume", "air-pockets", "sinus".
 std::vector<std::string> phantomNames();
 // Throws easel::Error listing phantomNames() on an unknown name.
 std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
@@ -66,5 +66,6 @@ Volume makeTorsoPhantom(const PhantomOptions& options);
 Volume makeVesselPhantom(const PhantomOptions& options);
 Volume makePartialVolumePhantom(const PhantomOptions& options);
 Volume makeAirPocketPhantom(const PhantomOptions& options);
+Volume makeSinusPhantom(const PhantomOptions& options);
 
 }  // namespace easel

@@ -14,7 +14,7 @@ struct PhantomOptions {
   std::uint64_t seed = 1;             // vessel tree shape and noise; same seed, same bytes
   double noiseHU = 0.0;               // standard deviation of additive Gaussian noise
   bool contrast = false;              // torso: contrast-enhanced blood (heart, aorta)
-  double psfSigma = 1.0;              // partial-volume: Gaussian PSF sigma in mm (0: hard edges)
+  double psfSigma = 1.0;              // partial-volume, sinus: PSF sigma in mm (0: hard edges)
 
   bool operator==(const PhantomOptions&) const = default;
 };

@@ -41,6 +41,15 @@ void compareRender(Differ& d, const RenderSettings& a, const RenderSettings& b) 
   d("render.tf_table_size", a.tfTableSize, b.tfTableSize);
   d("render.classification", a.classification, b.classification);
   d("render.preintegration_size", a.preIntegrationSize, b.preIntegrationSize);
+  d("render.reconstruction", a.reconstruction, b.reconstruction);
+  const BoundaryAwareSettings &x = a.boundaryAware, &y = b.boundaryAware;
+  d("render.boundary_aware.kernel", x.wideKernel, y.wideKernel);
+  d("render.boundary_aware.sigma", x.sigma, y.sigma);
+  d("render.boundary_aware.footprint", x.footprint, y.footprint);
+  d("render.boundary_aware.solid_support", std::pair(x.solidLow, x.solidHigh),
+    std::pair(y.solidLow, y.solidHigh));
+  d("render.boundary_aware.validity", std::pair(x.validityLow, x.validityHigh),
+    std::pair(y.validityLow, y.validityHigh));
   d("render.background", a.background, b.background);
   d("render.early_termination", a.earlyTermination, b.earlyTermination);
 }

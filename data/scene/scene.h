@@ -18,6 +18,7 @@
 #include "data/json/json_error.h"
 #include "data/json/json_locator.h"
 #include "data/phantom/phantom_options.h"
+#include "data/scene/reconstruction.h"
 
 namespace easel {
 
@@ -64,6 +65,8 @@ struct RenderSettings {
   int tfTableSize = kDefaultTfTableSize;  // entries of the 1D table (per axis for 2D: a quarter)
   Classification classification = Classification::Post;
   int preIntegrationSize = 256;         // entries per axis of the pre-integration table
+  Reconstruction reconstruction = Reconstruction::Standard;
+  BoundaryAwareSettings boundaryAware;  // read when reconstruction is boundary-aware
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
   // Stop a ray when its opacity reaches this (1: never). 1 - 1/255: what is left behind cannot
   // change an 8-bit pixel by more than one level (VTK uses the same threshold).
@@ -88,7 +91,7 @@ struct TransferFunctionSpec {
 struct VolumeEntry {
   std::string file;                     // file or DICOM directory (resolved against the scene dir)
   std::string phantom;                  // or a built-in phantom: "torso", "vessels",
-                                        // "partial-volume", "air-pockets"
+                                        // "partial-volume", "air-pockets", "sinus"
   std::string series;                   // optional DICOM SeriesInstanceUID to pick
   glm::dmat4 transform{1.0};            // applied after the file's own voxel-to-world
   std::string transferFunction;         // name in Scene::transferFunctions, or a preset name;

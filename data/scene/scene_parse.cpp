@@ -75,6 +75,7 @@ class Reader : private JsonFields {
                                         const std::string& name) const;
   Camera camera(const Json& j, const std::string& pointer) const;
   RenderSettings render(const Json& j, const std::string& pointer) const;
+  BoundaryAwareSettings boundaryAware(const Json& j, const std::string& pointer) const;
   void checkPreset(const std::string& name, const std::string& pointer, const Scene* scene) const;
 
   const std::vector<std::string>& presets_;
@@ -120,8 +121,9 @@ VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
     if (member(j, "series")) fail(at(pointer, "series"), "'series' applies only to DICOM files");
     if (member(j, "contrast") && v.phantom != "torso")
       fail(at(pointer, "contrast"), "'contrast' applies only to the torso phantom");
-    if (member(j, "psf_sigma") && v.phantom != "partial-volume")
-      fail(at(pointer, "psf_sigma"), "'psf_sigma' applies only to the partial-volume phantom");
+    if (member(j, "psf_sigma") && v.phantom != "partial-volume" && v.phantom != "sinus")
+      fail(at(pointer, "psf_sigma"),
+           "'psf_sigma' applies only to the partial-volume and sinus phantoms");
     PhantomOptions& o = v.phantomOptions;
     if (const Json* d = member(j, "dims")) {
       const std::string p = at(pointer, "dims");
@@ -222,7 +224,8 @@ RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
   checkKeys(j, pointer,
             {"size", "step", "kernel", "shading", "empty_space_skipping", "skip_block",
              "opacity_correction", "tf_evaluation", "tf_table_size", "classification",
-             "preintegration_size", "background", "early_termination"});
+             "preintegration_size", "reconstruction", "boundary_aware", "background",
+             "early_termination"});
   RenderSettings r;
   if (const Json* s = member(j, "size")) {
     const std::string p = at(pointer, "size");
@@ -253,10 +256,39 @@ RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
                              classificationFromName, {"post", "pre", "pre-integrated"});
   if (const Json* c = member(j, "preintegration_size"))
     r.preIntegrationSize = int(integer(*c, at(pointer, "preintegration_size"), 2, 4096));
+  if (const Json* c = member(j, "reconstruction"))
+    r.reconstruction = named(*c, at(pointer, "reconstruction"), "reconstruction",
+                             reconstructionFromName, {"standard", "boundary-aware"});
+  if (const Json* b = member(j, "boundary_aware"))
+    r.boundaryAware = boundaryAware(*b, at(pointer, "boundary_aware"));
   if (const Json* s = member(j, "background")) r.background = rgba(*s, at(pointer, "background"));
   if (const Json* s = member(j, "early_termination"))
     r.earlyTermination = number(*s, at(pointer, "early_termination"), {0.0, 1.0, true});
   return r;
+}
+
+BoundaryAwareSettings Reader::boundaryAware(const Json& j, const std::string& pointer) const {
+  expectObject(j, pointer);
+  checkKeys(j, pointer, {"kernel", "sigma", "footprint", "solid_support", "validity"});
+  BoundaryAwareSettings b;
+  if (const Json* k = member(j, "kernel"))
+    b.wideKernel = named(*k, at(pointer, "kernel"), "wide kernel", wideKernelFromName,
+                         {"gaussian", "tent"});
+  if (const Json* s = member(j, "sigma"))
+    b.sigma = number(*s, at(pointer, "sigma"), {0.0, 4.0, true});
+  if (const Json* s = member(j, "footprint")) {
+    b.footprint = int(integer(*s, at(pointer, "footprint"), 3, 4));
+  }
+  if (const Json* s = member(j, "solid_support")) {
+    const auto v = numbers(*s, at(pointer, "solid_support"), 2, {0.0, 1.0});
+    b.solidLow = v[0], b.solidHigh = v[1];
+  }
+  if (const Json* s = member(j, "validity")) {
+    const auto v = numbers(*s, at(pointer, "validity"), 2, {kMinValidityLow, 1.0});
+    b.validityLow = v[0], b.validityHigh = v[1];
+  }
+  if (const std::string p = b.problem(); !p.empty()) fail(pointer, p);
+  return b;
 }
 
 // With `scene`, a name the scene defines is fine too (volume references).

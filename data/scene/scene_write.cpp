@@ -65,7 +65,7 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
       e["seed"] = o.seed;
       e["noise_hu"] = o.noiseHU;
       if (v.phantom == "torso") e["contrast"] = o.contrast;
-      if (v.phantom == "partial-volume") e["psf_sigma"] = o.psfSigma;
+      if (v.phantom == "partial-volume" || v.phantom == "sinus") e["psf_sigma"] = o.psfSigma;
     } else {
       e["file"] = relativePath(v.file, baseDir, absolutize);
       if (!v.series.empty()) e["series"] = v.series;
@@ -124,6 +124,13 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   e["tf_table_size"] = r.tfTableSize;
   e["classification"] = classificationName(r.classification);
   e["preintegration_size"] = r.preIntegrationSize;
+  e["reconstruction"] = reconstructionName(r.reconstruction);
+  const BoundaryAwareSettings& b = r.boundaryAware;
+  e["boundary_aware"] = {{"kernel", wideKernelName(b.wideKernel)},
+                         {"sigma", b.sigma},
+                         {"footprint", b.footprint},
+                         {"solid_support", Json::array({b.solidLow, b.solidHigh})},
+                         {"validity", Json::array({b.validityLow, b.validityHigh})}};
   e["background"] = vec(r.background);
   e["early_termination"] = r.earlyTermination;
   j["render"] = e;

@@ -45,6 +45,11 @@ void FusedJob::checkSupported() const {
     throw Error(std::string("fused rendering classifies after reconstruction; classification \"") +
                 classificationName(s.classification) +
                 "\" is single-volume only (use classification \"post\")");
+  if (s.reconstruction != Reconstruction::Standard)
+    throw Error(std::string("fused rendering reconstructs each volume's value; reconstruction \"") +
+                reconstructionName(s.reconstruction) +
+                "\" is single-volume only (use reconstruction \"standard\" or render the volume "
+                "alone)");
   if (!(s.step > 0.0)) throw Error("render step must be positive");
   for (const FusedVolume& v : volumes) {
     if (!v.volume) throw Error(v.name + ": no volume loaded");

@@ -20,23 +20,33 @@ void uploadArray(gl::Buffer& buffer, std::vector<T>& held, std::vector<T> conten
 }
 }  // namespace
 
-void ConditionUpload::uploadNmd(const NmdVolume& nmd) {
-  const auto& g = nmd.grid.dims;
-  const GLenum internal = nmd.texelChannels == 1   ? GL_R8
-                          : nmd.texelChannels == 2 ? GL_RG8
-                                                   : GL_RGBA8;
-  const GLenum format = nmd.texelChannels == 1 ? GL_RED : nmd.texelChannels == 2 ? GL_RG : GL_RGBA;
-  std::string label = "neighbourhood meta-data";
-  for (const auto& m : nmd.materials) label += " " + m;
-  texture_ = gl::Texture::create3D(internal, g[0], g[1], g[2], nmd.texels.size(),
-                                   label + " (" + std::to_string(g[0]) + "x" +
-                                       std::to_string(g[1]) + "x" + std::to_string(g[2]) + ")");
+gl::Texture byteTexture3D(const std::array<int, 3>& dims, int channels,
+                          const std::vector<std::uint8_t>& texels, const std::string& what) {
+  const GLenum internal = channels == 1 ? GL_R8 : channels == 2 ? GL_RG8 : GL_RGBA8;
+  const GLenum format = channels == 1 ? GL_RED : channels == 2 ? GL_RG : GL_RGBA;
+  gl::Texture texture = gl::Texture::create3D(
+      internal, dims[0], dims[1], dims[2], texels.size(),
+      what + " (" + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
+          std::to_string(dims[2]) + ")");
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage3D(texture_.id(), 0, 0, 0, 0, g[0], g[1], g[2], format, GL_UNSIGNED_BYTE,
-                      nmd.texels.data());
-  glTextureParameteri(texture_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTextureParameteri(texture_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl::checkError("uploading the neighbourhood meta-data");
+  glTextureSubImage3D(texture.id(), 0, 0, 0, 0, dims[0], dims[1], dims[2], format,
+                      GL_UNSIGNED_BYTE, texels.data());
+  glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl::checkError(("uploading the " + what).c_str());
+  return texture;
+}
+
+gl::Texture nmdTexture(const NmdVolume& nmd, const std::string& what) {
+  std::string label = what;
+  for (const auto& m : nmd.materials) label += " " + m;
+  return byteTexture3D(nmd.grid.dims, nmd.texelChannels, nmd.texels, label);
+}
+
+void setNmdGrid(const NmdGrid& g, RaycastParams& p) {
+  p.nmdMap.x = 1.0f / float(g.options.stride());
+  p.nmdMap.y = float(g.firstCentre());
+  p.nmdDims = glm::ivec4(g.dims[0], g.dims[1], g.dims[2], 0);
 }
 
 FrameConditions FrameConditions::of(const RenderJob& job, const ShaderKey& key) {
@@ -59,7 +69,7 @@ void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key,
   if (!job.nmd) throw Error("spatial conditions without neighbourhood meta-data");
   if (!texture_ || nmd_ != job.nmd) {
     texture_ = gl::Texture();  // free before allocating (GPU budget)
-    uploadNmd(*job.nmd);
+    texture_ = nmdTexture(*job.nmd, "neighbourhood meta-data");
     nmd_ = job.nmd;
   }
   const ConditionProgram& program = conditions.program;
@@ -78,9 +88,8 @@ void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key,
   uploadArray(widgetRules_, widgetRuleContents_, std::move(rules),
               "spatial condition widget rules");
 
-  const NmdGrid& g = job.nmd->grid;
-  p.nmdMap = glm::vec4(1.0f / float(g.options.stride()), float(g.firstCentre()),
-                       float(program.minOpacity), 0.0f);
+  setNmdGrid(job.nmd->grid, p);
+  p.nmdMap.z = float(program.minOpacity);
   if (key.tfSource == TfSource::GroupTables) {
     // Widened a little at each end: the shader compares float values.
     const glm::dvec2 span = conditions.tables.conditionedSpan();
@@ -91,7 +100,6 @@ void ConditionUpload::prepare(const RenderJob& job, const ShaderKey& key,
     };
     p.conditionSpan = glm::vec4(widen(span.x, -1.0), widen(span.y, 1.0), 0.0f, 0.0f);
   }
-  p.nmdDims = glm::ivec4(g.dims[0], g.dims[1], g.dims[2], 0);
 }
 
 void ConditionUpload::bind(const ShaderKey& key) const {

@@ -4,7 +4,10 @@
 // freed when a frame has no conditions.
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+#include <array>
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "classify/nmd.h"
@@ -16,6 +19,16 @@
 #include "tf/condition_tables.h"
 
 namespace easel {
+
+// 8-bit texels (1, 2 or 4 channels) as a NEAREST 3D texture, fetched by texelFetch; `what`
+// names it in the texture's label and in errors.
+gl::Texture byteTexture3D(const std::array<int, 3>& dims, int channels,
+                          const std::vector<std::uint8_t>& texels, const std::string& what);
+// An NMD (or a boundary-aware support volume) as such a texture.
+gl::Texture nmdTexture(const NmdVolume& nmd, const std::string& what);
+// The NMD grid's mapping in the parameters (nmdMap.xy, nmdDims), as shaders/classify/nmd.glsl
+// reads it.
+void setNmdGrid(const NmdGrid& grid, RaycastParams& params);
 
 // What a conditioned frame derives from its function, once per frame: the flattened rules and,
 // when the key samples them, the group tables. The occupancy and both uploads read them.
@@ -33,8 +46,6 @@ class ConditionUpload {
   void bind(const ShaderKey& key) const;
 
  private:
-  void uploadNmd(const NmdVolume& nmd);
-
   std::shared_ptr<const NmdVolume> nmd_;  // what the texture holds
   gl::Texture texture_;
   gl::Buffer terms_, spans_, widgetRules_;

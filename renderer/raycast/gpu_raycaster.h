@@ -12,6 +12,7 @@
 
 #include "data/image.h"
 #include "renderer/gl/objects.h"
+#include "renderer/raycast/boundary_upload.h"
 #include "renderer/raycast/condition_upload.h"
 #include "renderer/raycast/frame_output.h"
 #include "renderer/raycast/shader_key.h"
@@ -63,6 +64,7 @@ class GpuRaycaster {
   std::unique_ptr<VolumeUpload> volume_;
   TfUpload tf_;
   ConditionUpload conditions_;
+  BoundaryUpload boundary_;
   FrameOutput output_{"raycast"};
   gl::Buffer params_;
 };

@@ -26,8 +26,10 @@ struct alignas(16) RaycastParams {
   glm::vec4 nmdMap;
   glm::ivec4 nmdDims;
   glm::vec4 conditionSpan;
+  glm::vec4 boundaryKernel;
+  glm::vec4 boundaryBands;
 };
-// 2 mat4 + 13 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
-static_assert(sizeof(RaycastParams) == 2 * 64 + 18 * 16, "std140 layout of RaycastParams");
+// 2 mat4 + 15 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
+static_assert(sizeof(RaycastParams) == 2 * 64 + 20 * 16, "std140 layout of RaycastParams");
 
 }  // namespace easel

@@ -26,6 +26,12 @@ std::map<std::string, std::string> ShaderKey::defines() const {
         }
       break;
     case TfSource::GroupTables: d["TF_GROUP_TABLES"] = "1"; break;
+    case TfSource::FeatureTables:
+      d["BOUNDARY_AWARE"] = "1";
+      d["BA_FEATURES"] = std::to_string(boundaryFeatures);
+      if (wideTent) d["BA_WIDE_TENT"] = "1";
+      if (wideFootprint4) d["BA_FOOTPRINT_4"] = "1";
+      break;
   }
   if (additive) d["TF_COMBINE_ADDITIVE"] = "1";
   if (conditionRules > 0) {
@@ -54,6 +60,9 @@ std::string ShaderKey::name() const {
       if (widgetShapes & (1u << s)) n += std::string("-") + shapeName(WidgetShape(s));
   }
   if (tfSource == TfSource::GroupTables) n += "-grouptables";
+  if (tfSource == TfSource::FeatureTables)
+    n += "-boundary" + std::to_string(boundaryFeatures) + (wideTent ? "-tent" : "") +
+         (wideFootprint4 ? "-wide4" : "");
   if (additive) n += "-additive";
   if (conditionRules > 0)
     n += "-rules" + std::to_string(conditionRules) + "-nmd" + std::to_string(nmdChannels) + "-" +
@@ -88,7 +97,14 @@ ShaderKey shaderKeyFor(const RenderJob& job) {
     k.deEmphasis = tf.conditions.mode;
     k.conditionProduct = tf.conditions.conjunction == ConditionAnd::Product;
   }
-  if (job.groupTables()) {
+  if (job.boundaryAware()) {
+    k.tfSource = TfSource::FeatureTables;
+    k.boundaryFeatures = job.boundary->features.count();
+    k.wideTent = s.boundaryAware.wideKernel == WideKernel::Tent;
+    k.wideFootprint4 = s.boundaryAware.footprint == 4;
+    k.additive = tf.combineRule() == CombineRule::Additive;
+    k.opacityPerSample = true;  // validity scales each feature before the correction
+  } else if (job.groupTables()) {
     k.tfSource = TfSource::GroupTables;
     k.additive = tf.combineRule() == CombineRule::Additive;
     k.opacityPerSample = true;  // the factors come after the lookup; correction after them

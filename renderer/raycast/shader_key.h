@@ -15,7 +15,8 @@ struct RenderJob;
 
 // Where a sample's colour and opacity come from.
 // GroupTables: a conditioned 1D function through per-group tables (tf/condition_tables.h).
-enum class TfSource { Table1D, Table2D, Analytic, GroupTables };
+// FeatureTables: boundary-aware reconstruction, per feature (classify/boundary_features.h).
+enum class TfSource { Table1D, Table2D, Analytic, GroupTables, FeatureTables };
 
 struct ShaderKey {
   Kernel kernel = Kernel::Trilinear;
@@ -32,13 +33,18 @@ struct ShaderKey {
   int nmdChannels = 0;          // materials the rules read, one NMD channel each
   DeEmphasis deEmphasis = DeEmphasis::Opacity;
   bool conditionProduct = false;  // `and` as a product (else the minimum)
+  // Boundary-aware reconstruction (feature tables): features reconstructed, 0 for none.
+  int boundaryFeatures = 0;
+  bool wideTent = false;  // the wide kernel is the tent (else the Gaussian)
+  bool wideFootprint4 = false;  // over 4^3 voxels (else the 3^3 nearest)
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
   auto tie() const {
     return std::tie(kernel, shading, emptySpaceSkipping, opacityPerSample, tfSource,
                     classification, tfUsesGradient, additive, widgetShapes, conditionRules,
-                    nmdChannels, deEmphasis, conditionProduct);
+                    nmdChannels, deEmphasis, conditionProduct, boundaryFeatures, wideTent,
+                    wideFootprint4);
   }
 };
 

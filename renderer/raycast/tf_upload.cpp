@@ -170,6 +170,11 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key,
       uploadGroupTables(groupTables);
       setX(groupTables.lo, groupTables.hi, groupTables.n);
       break;
+    case TfSource::FeatureTables: {  // renderer/raycast/boundary_upload.h uploads them
+      const BoundaryFeatures& f = job.boundary->features;
+      setX(f.lo, f.hi, f.n);
+      break;
+    }
   }
   if (key.tfSource != TfSource::GroupTables) groups_ = gl::Texture(), groupContents_.clear();
   if (key.tfSource != TfSource::Table1D || key.classification == Classification::PreIntegrated)
@@ -200,6 +205,7 @@ void TfUpload::bind(const ShaderKey& key) const {
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, points_.id());
       break;
     case TfSource::GroupTables: glBindTextureUnit(5, groups_.id()); break;
+    case TfSource::FeatureTables: break;  // renderer/raycast/boundary_upload.h binds them
   }
   if (key.classification == Classification::PreIntegrated) glBindTextureUnit(6, pre_.id());
 }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -15,7 +16,9 @@
 #include "tf/opacity_correction.h"
 #include "tf/preintegration.h"
 #include "renderer/reference/ray_box.h"
+#include "renderer/reference/ray_compositor.h"
 #include "renderer/reference/reconstruct.h"
+#include "renderer/reference/feature_opacity.h"
 #include "renderer/reference/sample_shading.h"
 
 namespace easel {
@@ -32,6 +35,7 @@ struct Prepared {
   bool usesGradient = false;   // 2D over gradient magnitude
   ConditionProgram conditions;  // empty when the function has none
   ConditionTables groups;       // conditioned functions evaluated through tables
+  std::optional<BoundaryAwareReference> boundary;  // boundary-aware reconstruction
   glm::dmat4 worldToIndex;
   glm::dmat3 gradientToWorld;  // inverse transpose of the linear part: index gradient -> world
   double dt;
@@ -55,7 +59,9 @@ Prepared prepare(const RenderJob& job) {
   p.usesGradient = job.tf.axes() == WidgetAxes::ValueGradient;
   // Analytic evaluation has no table to hold corrected opacities (as in shader_key.cpp).
   // Conditions de-emphasise after the lookup: the correction has to follow them.
-  p.perSample = job.opacityPerSample() || p.analytic || job.conditioned();
+  p.perSample = job.correctsPerSample();
+  if (job.boundaryAware())
+    p.boundary.emplace(*job.volume, *job.boundary, job.settings.boundaryAware);
   if (p.table2D) p.lut2D = job.classificationTable2D();
   else if (!p.analytic && !job.groupTables()) p.lut = job.classificationTable();
   if (s.classification == Classification::PreIntegrated) {
@@ -112,6 +118,21 @@ glm::dvec4 preClassify(const RenderJob& job, const Prepared& prep, const glm::dv
   return glm::dvec4(c.a > 0.0 ? glm::dvec3(c) / c.a : glm::dvec3(0.0), c.a);
 }
 
+// Boundary-aware reconstruction: each feature's contribution, shaded by its own signal's
+// gradient, combined by the function's rule. Alpha -1 when the footprint is not finite.
+glm::dvec4 boundaryAwareSample(const RenderJob& job, const Prepared& prep, const glm::dvec3& p,
+                               const glm::dvec3& rayDir) {
+  thread_local std::vector<FeatureContribution> contributions;
+  if (!prep.boundary->sample(p, &contributions)) return glm::dvec4(0.0, 0.0, 0.0, -1.0);
+  ColourMixer mixer(job.tf.combineRule());
+  for (const FeatureContribution& c : contributions)
+    mixer.add(job.settings.shading ? shadeHeadlight(c.rgb, prep.gradientToWorld * c.gradient,
+                                                    rayDir, job.shadingParams)
+                                   : c.rgb,
+              c.alpha);
+  return mixer.result();
+}
+
 RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
                 const SampleObserver* observer = nullptr) {
   const Volume& vol = *job.volume;
@@ -124,22 +145,22 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
   const RaySpan span = intersectIndexBox(o, d, vol.dims());
   if (!span.hit()) return r;
 
-  const double ert = job.settings.earlyTermination;
-  const std::int64_t k0 = std::int64_t(std::ceil(span.t0 / prep.dt));
-  const std::int64_t k1 = std::int64_t(std::floor(span.t1 / prep.dt));
-  glm::dvec3 colour(0.0);
-  double alpha = 0.0;
+  const SampleLattice lattice = sampleLattice(span, prep.dt);
+  RayCompositor compositor(job.settings.earlyTermination);
   double front = 0.0;
   bool haveFront = false;  // pre-integration: a segment ends at each sample after the first
   const ShadingParams& sp = job.shadingParams;
   const bool needGradient = job.settings.shading || prep.usesGradient;
-  for (std::int64_t k = k0; k <= k1; ++k) {
+  for (std::int64_t k = lattice.first; k <= lattice.last; ++k) {
     const double t = double(k) * prep.dt;
     const glm::dvec3 p = o + d * t;
     ++r.samples;
     glm::dvec4 c;
     glm::dvec3 gw(0.0);
-    if (mode == Classification::Pre) {
+    if (prep.boundary) {
+      c = boundaryAwareSample(job, prep, p, ray.dir);
+      if (c.a < 0.0) continue;  // the footprint touched a NaN/Inf voxel: transparent
+    } else if (mode == Classification::Pre) {
       c = preClassify(job, prep, p);
       if (c.a < 0.0) continue;  // the kernel touched a NaN/Inf voxel: transparent
       if (job.settings.shading) gw = gradientWorld(vol, kernel, prep.gradientToWorld, p);
@@ -166,18 +187,41 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
     const double a = prep.perSample ? correctedOpacity(c.a, prep.stepInUnits) : c.a;
     if (a <= 0.0) continue;
     glm::dvec3 rgb(c);
-    if (job.settings.shading) rgb = shadeHeadlight(rgb, gw, ray.dir, sp);
-    colour += (1.0 - alpha) * a * rgb;
-    if (observer) (*observer)(p, (1.0 - alpha) * a);
-    alpha += (1.0 - alpha) * a;
-    if (alpha >= 0.5 && !std::isfinite(r.depth)) r.depth = t;
-    if (alpha >= ert) break;
+    if (job.settings.shading && !prep.boundary) rgb = shadeHeadlight(rgb, gw, ray.dir, sp);
+    const double added = compositor.add(rgb, a, t);
+    if (observer) (*observer)(p, added);
+    if (compositor.done()) break;
   }
-  r.rgba = glm::dvec4(colour, alpha);
+  r.rgba = compositor.rgba();
+  r.depth = compositor.depth();
   return r;
 }
 
 }  // namespace
+
+std::vector<glm::dvec4> referenceSamples(const RenderJob& job,
+                                         const std::vector<glm::dvec3>& indexPoints) {
+  if (job.settings.shading)
+    throw Error("referenceSamples compares unshaded samples: turn the job's shading off");
+  const Prepared prep = prepare(job);
+  std::vector<glm::dvec4> out;
+  out.reserve(indexPoints.size());
+  for (const glm::dvec3& p : indexPoints) {
+    glm::dvec4 c;
+    if (prep.boundary) {
+      c = boundaryAwareSample(job, prep, p, glm::dvec3(0.0, 0.0, 1.0));
+    } else if (job.settings.classification == Classification::Pre) {
+      c = preClassify(job, prep, p);
+    } else {
+      const double value = reconstructValue(*job.volume, job.settings.kernel, p);
+      c = std::isfinite(value) ? classifyAt(job, prep, p, value, 0.0)
+                               : glm::dvec4(0.0, 0.0, 0.0, -1.0);
+    }
+    if (c.a > 0.0 && prep.perSample) c.a = correctedOpacity(c.a, prep.stepInUnits);
+    out.push_back(c);
+  }
+  return out;
+}
 
 RayResult traceReferenceRay(const RenderJob& job, const Ray& worldRay) {
   return trace(job, prepare(job), worldRay);

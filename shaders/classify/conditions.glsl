@@ -2,7 +2,6 @@
 // from the NMD at the sample, then the de-emphasis of each conditioned widget. Compiled only for
 // functions with rules: CONDITION_RULES rules over NMD_CHANNELS materials; DEEMPHASIS_OPACITY
 // and/or DEEMPHASIS_SATURATION; CONDITION_AND_PRODUCT for `and` as a product.
-#include "classify/nmd.glsl"
 
 // Terms: (lo, hi, channel, negated). Spans: rules first (first clause, clause count), then
 // clauses (first term, term count).

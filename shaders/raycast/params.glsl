@@ -21,4 +21,6 @@ layout(std140, binding = 0) uniform RaycastParams {
   vec4 nmdMap;            // NMD: 1 / stride, centre of block 0 (index), min opacity
   ivec4 nmdDims;          // NMD blocks per axis
   vec4 conditionSpan;     // values outside [x, y] give the conditioned widgets no opacity
+  vec4 boundaryKernel;    // boundary-aware: 1 / (2 sigma^2) (voxels), solid support band lo, hi
+  vec4 boundaryBands;     // boundary-aware: validity band lo, hi
 } P;

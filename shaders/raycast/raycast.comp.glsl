@@ -9,6 +9,7 @@
 //   CLASSIFY_PRE | CLASSIFY_PREINTEGRATED   (default: post-classification)
 //   SHADING, EMPTY_SPACE_SKIPPING, OPACITY_PER_SAMPLE
 //   SPATIAL_CONDITIONS, CONDITION_RULES, NMD_CHANNELS, DEEMPHASIS_*   (group tables or analytic)
+//   BOUNDARY_AWARE, BA_FEATURES, BA_WIDE_TENT   boundary-aware reconstruction (feature tables)
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "raycast/params.glsl"
@@ -18,6 +19,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "tf/opacity.glsl"
 #include "tf/bilinear.glsl"
 #include "tf/table_coordinate.glsl"
+#include "classify/nmd.glsl"
 #ifdef SPATIAL_CONDITIONS
 #include "classify/conditions.glsl"
 #endif
@@ -29,6 +31,8 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "tf/table2d.glsl"
 #elif defined(TF_ANALYTIC)
 #include "tf/widgets.glsl"
+#elif defined(BOUNDARY_AWARE)
+// classify/boundary_aware.glsl, below: it shades each feature
 #else
 #error "no transfer-function evaluation defined"
 #endif
@@ -37,6 +41,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #endif
 #ifdef SHADING
 #include "raycast/shade.glsl"
+#endif
+#ifdef BOUNDARY_AWARE
+#include "classify/boundary_aware.glsl"
 #endif
 #ifdef CLASSIFY_PRE
 #include "raycast/preclassify.glsl"
@@ -104,7 +111,10 @@ void main() {
 #endif
       ++samples;
       ++k;
-#ifdef CLASSIFY_PRE
+#if defined(BOUNDARY_AWARE)
+      vec4 c;
+      if (!boundaryAwareSample(p, rayDir, c)) continue;  // the footprint touched a NaN/Inf voxel
+#elif defined(CLASSIFY_PRE)
       vec4 c = preClassify(p);
       if (c.a < 0.0) continue;  // the kernel touched a NaN/Inf voxel
 #else
@@ -147,7 +157,7 @@ void main() {
 #endif
       if (a <= 0.0) continue;
       vec3 rgb = c.rgb;
-#ifdef SHADING
+#if defined(SHADING) && !defined(BOUNDARY_AWARE)
 #ifdef CLASSIFY_PRE
       rgb = shade(rgb, gradientWorld(p), rayDir);
 #else

@@ -443,5 +443,48 @@ TEST(CliConditions, BadRulesAndOptionsAreClearErrors) {
   EXPECT_NE(r.output.find("classification \"post\""), std::string::npos) << r.output;
 }
 
+// Boundary-aware reconstruction from a scene and from the command line.
+std::string sinusScene() { return (test::sourceRoot() / "scenes/sinus.json").string(); }
+
+TEST(CliBoundaryAware, RendersAndExplainsItsFeatures) {
+  CliRun r = easel("render " + sinusScene() + " --size 32x32 --explain -o " +
+                   scratch("sinus.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("-boundary2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("boundary-aware reconstruction: 2 features (bone, soft-tissue)"),
+            std::string::npos) << r.output;
+  r = easel("render " + sinusScene() + " --size 32x32 --reconstruction standard --explain -o " +
+            scratch("sinus-standard.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("boundary"), std::string::npos) << r.output;
+  r = easel("render phantom:sinus --tf " +
+            (test::sourceRoot() / "scenes/tf/soft-tissue-shell.json").string() +
+            " --size 32x32 --reconstruction boundary-aware --wide-kernel tent --explain -o " +
+            scratch("sinus-tent.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("-boundary2-tent"), std::string::npos) << r.output;
+  // The default CT function labels its bone widget: one feature.
+  r = easel("render phantom:torso --size 32x32 --reconstruction boundary-aware -o " +
+            scratch("torso-boundary.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("-boundary1"), std::string::npos) << r.output;
+}
+
+TEST(CliBoundaryAware, BadOptionsAndCombinationsAreClearErrors) {
+  const std::string out = " --size 32x32 -o " + scratch("sinus-bad.png").string();
+  CliRun r = easel("render " + sinusScene() + " --reconstruction boundary" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("expected standard or boundary-aware"), std::string::npos) << r.output;
+  r = easel("render " + sinusScene() + " --wide-sigma 9" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("sigma"), std::string::npos) << r.output;
+  r = easel("render " + sinusScene() + " --classification pre" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("classification \"post\""), std::string::npos) << r.output;
+  r = easel("render " + fusedScene() + " --reconstruction boundary-aware" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("single-volume only"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace easel

@@ -39,3 +39,13 @@ add_test(NAME bench_smoke_nmd
   COMMAND easel_bench_nmd --smoke --work-dir ${CMAKE_BINARY_DIR}/bench-smoke)
 set_tests_properties(bench_smoke_nmd PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+# Boundary-aware reconstruction against post-classified trilinear at equal step, 1/2/4 features:
+# frame time beside the false-shell opacity, the image error against the truth and preprocessing.
+add_executable(easel_bench_boundary boundary_bench.cpp)
+target_link_libraries(easel_bench_boundary PRIVATE easel_renderer easel_classify easel_data
+  easel_tf CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_boundary)
+add_test(NAME bench_smoke_boundary COMMAND easel_bench_boundary --smoke)
+set_tests_properties(bench_smoke_boundary PROPERTIES LABELS "bench-smoke" TIMEOUT 300
+  ENVIRONMENT "LP_NUM_THREADS=2")

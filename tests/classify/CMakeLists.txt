@@ -23,3 +23,22 @@ easel_add_test(NAME easel_classify_data_tests
 # reference, no GL).
 easel_add_test(NAME easel_classify_reference_tests SOURCES rendered_air_test.cpp
   LIBS easel_renderer LABELS unit)
+
+# Boundary-aware reconstruction: kernels, features, extremes, and the evaluation on the sinus
+# phantom (false shell, interior, images against the labelled phantom); CPU reference, no GL.
+easel_add_test(NAME easel_boundary_tests
+  SOURCES boundary_aware_test.cpp boundary_phantom_test.cpp
+  LIBS easel_renderer LABELS unit)
+
+# Boundary-aware reconstruction on the GPU against the CPU reference; its shader keys; goldens
+# of the sinus phantom.
+easel_add_test(NAME easel_boundary_gpu_tests
+  SOURCES boundary_gpu_test.cpp ${CMAKE_SOURCE_DIR}/tests/raycast/gpu_fixture.cpp
+  LIBS easel_renderer LABELS gpu)
+
+# Boundary-aware reconstruction on the head and neck CT (shared data): the false soft-tissue
+# shell between air and bone against masks derived from the CT, the interior against trilinear,
+# goldens of an axial slab through the sinuses.
+easel_add_test(NAME easel_boundary_data_tests
+  SOURCES boundary_data_test.cpp ${CMAKE_SOURCE_DIR}/tests/raycast/gpu_fixture.cpp
+  LIBS easel_renderer LABELS data)

@@ -144,7 +144,8 @@ TEST_P(EveryPhantom, RejectsBadOptions) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Phantoms, EveryPhantom,
-                         ::testing::Values("torso", "vessels", "partial-volume", "air-pockets"),
+                         ::testing::Values("torso", "vessels", "partial-volume", "air-pockets",
+                                           "sinus"),
                          [](const auto& param) {
                            std::string n = param.param;
                            for (char& c : n)
@@ -158,6 +159,7 @@ TEST(PhantomDispatch, NamesAndFactoriesAgree) {
   EXPECT_TRUE(sameBytes(makePhantom("vessels", o), makeVesselPhantom(o)));
   EXPECT_TRUE(sameBytes(makePhantom("partial-volume", o), makePartialVolumePhantom(o)));
   EXPECT_TRUE(sameBytes(makePhantom("air-pockets", o), makeAirPocketPhantom(o)));
+  EXPECT_TRUE(sameBytes(makePhantom("sinus", o), makeSinusPhantom(o)));
   for (const auto& name : phantomNames()) EXPECT_EQ(makePhantomTruth(name, o)->name(), name);
 }
 

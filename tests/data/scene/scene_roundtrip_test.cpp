@@ -32,7 +32,10 @@ const std::string kScene = R"({
              "ortho_height": 123.5},
   "render": {"size": [1, 16384], "step": 64, "kernel": "nearest", "shading": true,
              "empty_space_skipping": false, "skip_block": 1, "background": [1, 1, 1, 0],
-             "early_termination": 1},
+             "early_termination": 1, "reconstruction": "boundary-aware",
+             "boundary_aware": {"kernel": "tent", "sigma": 0.7, "footprint": 4,
+                                "solid_support": [0.5, 0.9],
+                                "validity": [0.3, 0.45]}},
   "output": "images/out.png"
 })";
 
@@ -47,6 +50,9 @@ TEST(SceneRoundTrip, WriteThenParseGivesTheSameScene) {
   EXPECT_NE(json.find("\"/abs/tube.vtp\""), std::string::npos) << json;
   EXPECT_EQ(b.volumes[2].phantomOptions.seed, 18446744073709551615ull);
   EXPECT_EQ(b.volumes[0].transform[3][0], -12.345678901234567);  // doubles survive exactly
+  EXPECT_EQ(b.render.reconstruction, Reconstruction::BoundaryAware);
+  EXPECT_EQ(b.render.boundaryAware.wideKernel, WideKernel::Tent);
+  EXPECT_EQ(b.render.boundaryAware.validityHigh, 0.45);
 }
 
 TEST(SceneRoundTrip, PerspectiveCameraAndDefaults) {

@@ -1,0 +1,259 @@
+#include "classify/boundary_aware.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "classify/nmd_cache.h"
+#include "classify/nmd_encoder.h"
+#include "data/error.h"
+#include "tf/classifiers.h"
+
+namespace easel {
+
+namespace {
+
+// The voxel at (i, j, k) clamped to the grid, as CLAMP_TO_EDGE fetches it.
+double voxelClamped(const Volume& v, int i, int j, int k) {
+  const auto& d = v.dims();
+  return v.value(std::clamp(i, 0, d[0] - 1), std::clamp(j, 0, d[1] - 1),
+                 std::clamp(k, 0, d[2] - 1));
+}
+
+void accumulate(KernelSums& s, double w, const glm::dvec3& gw, double probability, double y) {
+  const double wp = w * probability;
+  s.num += wp * y;
+  s.den += wp;
+  s.gradNum += gw * (probability * y);
+  s.gradDen += gw * probability;
+}
+
+// The separable product of three 1D weights and its gradient.
+void product(const Weight1D& x, const Weight1D& y, const Weight1D& z, double* w, glm::dvec3* g) {
+  *w = x.w * y.w * z.w;
+  *g = glm::dvec3(x.dw * y.w * z.w, x.w * y.dw * z.w, x.w * y.w * z.dw);
+}
+
+}  // namespace
+
+double smoothstep(double lo, double hi, double x) {
+  const double t = std::clamp((x - lo) / (hi - lo), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+FeatureValue normaliseKernel(const KernelSums& s, double validityLow, double validityHigh) {
+  FeatureValue v;
+  if (!(s.weight > 0.0)) return v;
+  v.validity = smoothstep(validityLow, validityHigh, s.den / s.weight);
+  if (!(v.validity > 0.0)) {
+    v.validity = 0.0;
+    return v;
+  }
+  v.defined = true;
+  const double offset = s.num / s.den;
+  v.z = s.origin + offset;
+  v.gradient = (s.gradNum - offset * s.gradDen) / s.den;
+  return v;
+}
+
+// Inside the sample's cell d = o - f for o in {0, 1}: the derivative is taken on that cell,
+// so d == 0 (o = 0, f = 0) has the slope of 1 - f.
+Weight1D trilinearWeight(double d) {
+  const double a = std::abs(d);
+  if (a >= 1.0) return {0.0, 0.0};
+  return {1.0 - a, d > 0.0 ? 1.0 : -1.0};
+}
+
+Weight1D wideWeight(const BoundaryAwareSettings& s, double d) {
+  if (s.wideKernel == WideKernel::Tent) {
+    const double a = std::abs(d);
+    if (a >= 2.0) return {0.0, 0.0};
+    return {1.0 - 0.5 * a, d > 0.0 ? 0.5 : -0.5};
+  }
+  const double w = std::exp(-d * d / (2.0 * s.sigma * s.sigma));
+  return {w, w * d / (s.sigma * s.sigma)};
+}
+
+NmdOptions featureSupportOptions() { return NmdOptions{4, true}; }
+
+std::vector<NmdVolume> computeFeatureSupport(const Volume& volume, const TransferFunction& tf,
+                                             const BoundaryFeatures& features, int threads) {
+  std::vector<NmdVolume> groups;
+  for (int first = 0; first < features.count(); first += 4) {
+    const int last = std::min(first + 4, features.count());
+    const std::vector<std::string> labels(features.labels.begin() + first,
+                                          features.labels.begin() + last);
+    groups.push_back(computeNmd(volume, tf, labels, featureSupportOptions(), threads));
+  }
+  return groups;
+}
+
+std::shared_ptr<const BoundaryAwareData> computeBoundaryAware(const Volume& volume,
+                                                              const TransferFunction& tf,
+                                                              int tableSize,
+                                                              const std::string& where,
+                                                              int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  auto data = std::make_shared<BoundaryAwareData>();
+  data->features = BoundaryFeatures::of(tf, tableSize, where);
+  data->support = computeFeatureSupport(volume, tf, data->features, threads);
+  data->probabilities = computeVoxelProbabilities(volume, tf, data->features);
+  data->milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return data;
+}
+
+std::vector<VoxelProbabilities> computeVoxelProbabilities(const Volume& volume,
+                                                          const TransferFunction& tf,
+                                                          const BoundaryFeatures& features) {
+  const MaterialClassifiers classifiers(tf);
+  std::vector<VoxelProbabilities> groups;
+  for (int first = 0; first < features.count(); first += 4) {
+    VoxelProbabilities g;
+    g.dims = volume.dims();
+    g.features = std::min(4, features.count() - first);
+    g.texelChannels = NmdVolume::texelChannelsFor(g.features);
+    g.texels.assign(volume.voxelCount() * std::size_t(g.texelChannels), 0);
+    for (int c = 0; c < g.features; ++c) {
+      const std::vector<float> p =
+          materialProbabilities(volume, classifiers, features.labels[std::size_t(first + c)]);
+      for (std::size_t v = 0; v < p.size(); ++v)  // NaN voxels: 0 (their samples are dropped)
+        g.texels[v * std::size_t(g.texelChannels) + std::size_t(c)] = std::uint8_t(
+            std::lround(255.0 * std::clamp(std::isfinite(p[v]) ? double(p[v]) : 0.0, 0.0, 1.0)));
+    }
+    groups.push_back(std::move(g));
+  }
+  return groups;
+}
+
+BoundaryAwareReference::BoundaryAwareReference(const Volume& volume, const BoundaryAwareData& data,
+                                               const BoundaryAwareSettings& settings)
+    : volume_(volume),
+      features_(data.features),
+      support_(data.support),
+      probabilities_(data.probabilities),
+      settings_(settings) {
+  const std::size_t groups = std::size_t((data.features.count() + 3) / 4);
+  if (support_.size() != groups || probabilities_.size() != groups)
+    throw Error("boundary-aware reconstruction: " + std::to_string(support_.size()) +
+                " support and " + std::to_string(probabilities_.size()) +
+                " probability volumes for " + std::to_string(data.features.count()) + " features");
+}
+
+double BoundaryAwareReference::probability(int feature, int i, int j, int k) const {
+  const auto& d = volume_.dims();
+  return probabilities_[std::size_t(feature / 4)].at(feature % 4, std::clamp(i, 0, d[0] - 1),
+                                                     std::clamp(j, 0, d[1] - 1),
+                                                     std::clamp(k, 0, d[2] - 1));
+}
+
+std::array<double, kMaxBoundaryFeatures> BoundaryAwareReference::support(
+    const glm::dvec3& p) const {
+  std::array<double, kMaxBoundaryFeatures> f{};
+  double channels[4];
+  for (std::size_t g = 0; g < support_.size(); ++g) {
+    support_[g].sample(p, channels);
+    for (std::size_t c = 0; c < support_[g].materials.size(); ++c) f[4 * g + c] = channels[c];
+  }
+  return f;
+}
+
+bool BoundaryAwareReference::sample(const glm::dvec3& p,
+                                    std::vector<FeatureContribution>* out) const {
+  out->clear();
+  const int nf = features_.count();
+  const std::array<double, kMaxBoundaryFeatures> F = support(p);
+  std::array<double, kMaxBoundaryFeatures> beta{};
+  bool anyActive = false, anyWide = false;
+  for (int f = 0; f < nf; ++f) {
+    const std::size_t k = std::size_t(f);
+    beta[k] = smoothstep(settings_.solidLow, settings_.solidHigh, F[k]);
+    // Zero support makes every kernel's validity 0 (docs/boundary-aware.md, "Skipping").
+    if (F[k] > 0.0) {
+      anyActive = true;
+      anyWide = anyWide || beta[k] < 1.0;
+    }
+  }
+  if (!anyActive) return true;
+
+  const glm::dvec3 b = glm::floor(p), fr = p - b;
+  // The wide footprint: the 4 voxels per axis around the cell, or the 3 nearest the sample
+  // (around its nearest voxel), which hold the cell's 2.
+  glm::ivec3 lo(0), hi(1);
+  if (anyWide && settings_.footprint == 4) {
+    lo = glm::ivec3(-1), hi = glm::ivec3(2);
+  } else if (anyWide) {
+    lo = -glm::ivec3(glm::lessThan(fr, glm::dvec3(0.5)));
+    hi = lo + 2;
+  }
+  // Sums of w P (y - y0) rather than w P y: a uniform neighbourhood then gives z = y0 and a
+  // zero gradient exactly (float sums of large values leave rounding noise that shading would
+  // turn into speckle).
+  const double origin = voxelClamped(volume_, int(b.x), int(b.y), int(b.z));
+  std::array<KernelSums, kMaxBoundaryFeatures> tri{}, wide{};
+  double triWeight = 0.0, wideWeightSum = 0.0;
+  for (int oz = lo.z; oz <= hi.z; ++oz)
+    for (int oy = lo.y; oy <= hi.y; ++oy)
+      for (int ox = lo.x; ox <= hi.x; ++ox) {
+        const int i = int(b.x) + ox, j = int(b.y) + oy, kk = int(b.z) + oz;
+        const double y = voxelClamped(volume_, i, j, kk);
+        if (!std::isfinite(y)) return false;
+        const glm::dvec3 d = glm::dvec3(ox, oy, oz) - fr;
+        double wt = 0.0, ww = 0.0;
+        glm::dvec3 gt(0.0), gw(0.0);
+        const bool inner = ox >= 0 && ox <= 1 && oy >= 0 && oy <= 1 && oz >= 0 && oz <= 1;
+        if (inner)
+          product(trilinearWeight(d.x), trilinearWeight(d.y), trilinearWeight(d.z), &wt, &gt);
+        if (anyWide)
+          product(wideWeight(settings_, d.x), wideWeight(settings_, d.y),
+                  wideWeight(settings_, d.z), &ww, &gw);
+        triWeight += wt;
+        wideWeightSum += ww;
+        for (int f = 0; f < nf; ++f) {
+          const std::size_t k = std::size_t(f);
+          if (!(F[k] > 0.0)) continue;
+          const double prob = probability(f, i, j, kk);
+          if (inner && beta[k] > 0.0) accumulate(tri[k], wt, gt, prob, y - origin);
+          if (anyWide && beta[k] < 1.0) accumulate(wide[k], ww, gw, prob, y - origin);
+        }
+      }
+
+  for (int f = 0; f < nf; ++f) {
+    const std::size_t k = std::size_t(f);
+    if (!(F[k] > 0.0)) continue;
+    tri[k].weight = triWeight, tri[k].origin = origin;
+    wide[k].weight = wideWeightSum, wide[k].origin = origin;
+    const FeatureValue vt =
+        beta[k] > 0.0 ? normaliseKernel(tri[k], settings_.validityLow, settings_.validityHigh)
+                      : FeatureValue{};
+    const FeatureValue vw =
+        beta[k] < 1.0 ? normaliseKernel(wide[k], settings_.validityLow, settings_.validityHigh)
+                      : FeatureValue{};
+    glm::dvec3 rgb(0.0);
+    double alpha = 0.0;
+    auto add = [&](const FeatureValue& v, double share) {
+      if (!v.defined || !(share > 0.0)) return;
+      const glm::dvec4 visual = features_.visual[k].sample(v.z);
+      const double a = share * v.validity * visual.a;
+      if (!(a > 0.0)) return;
+      rgb += a * glm::dvec3(visual);
+      alpha += a;
+    };
+    add(vt, beta[k]);
+    add(vw, 1.0 - beta[k]);
+    if (!(alpha > 0.0)) continue;
+    FeatureContribution c;
+    c.feature = f;
+    c.support = F[k];
+    c.beta = beta[k];
+    c.alpha = alpha;
+    c.rgb = rgb / alpha;
+    // Near boundaries the wide kernel's gradient (smooth; the trilinear one jumps at every cell
+    // face), inside solid material the trilinear one.
+    c.gradient = vw.defined ? vw.gradient : vt.gradient;
+    out->push_back(c);
+  }
+  return true;
+}
+
+}  // namespace easel

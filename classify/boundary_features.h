@@ -1,0 +1,36 @@
+#pragma once
+// The features of boundary-aware reconstruction (classify/boundary_aware.h): one per label that
+// has a drawn widget. Each carries its visual table, so that the GPU and the CPU reference read
+// the same discretisation: the label's own visual widgets alone, combined by the function's
+// rule, opacity per unit distance (not corrected: validity scales it before the correction).
+// The domain is the union of every labelled widget's key range (visual or classifier): outside
+// it each visual is constant, so clamping to the table's ends is exact there. P(f | y) comes
+// from tf/classifiers.h, normalised against every label (classifier-only widgets included), so
+// overlapping classifiers share a voxel (VoxelProbabilities in classify/boundary_aware.h).
+#include <glm/vec4.hpp>
+#include <string>
+#include <vector>
+
+#include "tf/transfer_function.h"
+
+namespace easel {
+
+inline constexpr int kMaxBoundaryFeatures = 8;
+
+struct BoundaryFeatures {
+  std::vector<std::string> labels;  // canonical, sorted
+  CombineRule rule = CombineRule::MaxOpacity;
+  double lo = 0.0, hi = 1.0;
+  int n = 0;                  // entries per table
+  std::vector<TfLut> visual;  // one per feature
+
+  // Throws easel::Error naming `where` when a drawn widget has no label (it has no classifier
+  // to reconstruct from), when a labelled widget is 2D (value-gradient classifiers need each
+  // voxel's gradient; two-channel data come with dual-energy support), when no drawn widget
+  // is labelled, or when there are more than kMaxBoundaryFeatures labels with drawn widgets.
+  static BoundaryFeatures of(const TransferFunction& tf, int tableSize, const std::string& where);
+
+  int count() const { return int(labels.size()); }
+};
+
+}  // namespace easel
