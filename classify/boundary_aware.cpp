@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <glm/matrix.hpp>
 
 #include "classify/nmd_cache.h"
 #include "classify/nmd_encoder.h"
@@ -132,7 +133,8 @@ BoundaryAwareReference::BoundaryAwareReference(const Volume& volume, const Bound
       features_(data.features),
       support_(data.support),
       probabilities_(data.probabilities),
-      settings_(settings) {
+      settings_(settings),
+      gradientToWorld_(glm::transpose(glm::inverse(glm::dmat3(volume.voxelToWorld)))) {
   const std::size_t groups = std::size_t((data.features.count() + 3) / 4);
   if (support_.size() != groups || probabilities_.size() != groups)
     throw Error("boundary-aware reconstruction: " + std::to_string(support_.size()) +
@@ -233,7 +235,8 @@ bool BoundaryAwareReference::sample(const glm::dvec3& p,
     double alpha = 0.0;
     auto add = [&](const FeatureValue& v, double share) {
       if (!v.defined || !(share > 0.0)) return;
-      const glm::dvec4 visual = features_.visual[k].sample(v.z);
+      const glm::dvec4 visual =
+          features_.visualAt(f, v.z, glm::length(gradientToWorld_ * v.gradient));
       const double a = share * v.validity * visual.a;
       if (!(a > 0.0)) return;
       rgb += a * glm::dvec3(visual);

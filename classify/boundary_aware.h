@@ -5,15 +5,17 @@
 //   F_f   support: the feature's NMD (classify/nmd.h, 4^3 blocks at stride 2) at p;
 //   beta  = smoothstep(solidLow, solidHigh, F_f): 1 inside solid material (trilinear alone),
 //           0 near boundaries (the wide kernel alone), a blend of the two contributions between;
-//   per kernel K (trilinear over 2^3 voxels, wide over 4^3):
+//   per kernel K (trilinear over the cell's 2^3 voxels; wide over the 3^3 nearest p, or 4^3):
 //     z_K = sum w_i P(f|y_i) y_i / sum w_i P(f|y_i),  D_K = sum w_i P(f|y_i) / sum w_i,
 //     V_K = smoothstep(validityLow, validityHigh, D_K), z_K only formed where V_K > 0,
-//     a_K = V_K * alpha_f(z_K), rgb_K = colour_f(z_K);
+//     a_K = V_K * alpha_f(z_K), rgb_K = colour_f(z_K) (over (z_K, |grad z_K|) for functions
+//     over gradient magnitude);
 //   the feature's contribution blends the kernels' by beta (opacity-weighted colour), and is
 //   shaded by grad z_wide (index space) where the wide kernel is read and valid, else grad z_tri;
 //   features are combined by the function's rule, as its widgets are.
 #include <array>
 #include <cstdint>
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <string>
@@ -123,6 +125,7 @@ class BoundaryAwareReference {
   const std::vector<NmdVolume>& support_;
   const std::vector<VoxelProbabilities>& probabilities_;
   BoundaryAwareSettings settings_;
+  glm::dmat3 gradientToWorld_;  // inverse transpose: index gradients to world (mm)
 };
 
 }  // namespace easel

@@ -33,9 +33,10 @@ BoundaryFeatures BoundaryFeatures::of(const TransferFunction& tf, int tableSize,
                     "\"soft-tissue\") or use standard reconstruction");
       continue;
     }
-    if (w.is2D())
-      throw Error(prefix + name + " is a 2D widget over " + axesName(w.axes) +
-                  ": boundary-aware reconstruction classifies grid values by 1D widgets here");
+    if (w.axes == WidgetAxes::TwoChannels)
+      throw Error(prefix + name +
+                  " is a 2D widget over two channels: two-channel (dual-energy) "
+                  "volumes are not supported by this build yet");
     const std::string label = canonicalLabel(w.label);
     if (drawn(w) && std::find(f.labels.begin(), f.labels.end(), label) == f.labels.end())
       f.labels.push_back(label);
@@ -54,20 +55,42 @@ BoundaryFeatures BoundaryFeatures::of(const TransferFunction& tf, int tableSize,
   if (!(hi > lo)) hi = lo + 1.0;  // one point widget: any non-empty span represents it
   f.lo = lo, f.hi = hi;
 
-  f.visual.resize(f.labels.size());
+  f.overGradient = tf.axes() == WidgetAxes::ValueGradient;
+  if (f.overGradient) {
+    // As RenderJob::classificationTable2D: gradient magnitude needs fewer entries than value.
+    f.ny = std::max(2, f.n / 4);
+    const glm::dvec2 y = tf.yDomain();
+    f.ylo = y.x, f.yhi = y.y > y.x ? y.y : y.x + 1.0;
+  }
   for (std::size_t k = 0; k < f.labels.size(); ++k) {
     std::vector<Widget> own;
     for (const Widget& w : tf.widgets())
       if (drawn(w) && canonicalLabel(w.label) == f.labels[k]) own.push_back(w);
     const TransferFunction alone(std::move(own), tf.combineRule());
-    f.visual[k].lo = lo, f.visual[k].hi = hi;
-    f.visual[k].rgba.resize(std::size_t(f.n));
-    for (int i = 0; i < f.n; ++i) {
-      const double x = lo + (hi - lo) * double(i) / double(f.n - 1);
-      f.visual[k].rgba[std::size_t(i)] = glm::vec4(alone.evaluate(x));
+    auto x = [&](int i) { return lo + (hi - lo) * double(i) / double(f.n - 1); };
+    if (f.overGradient) {
+      TfLut2D t;
+      t.xlo = lo, t.xhi = hi, t.ylo = f.ylo, t.yhi = f.yhi, t.nx = f.n, t.ny = f.ny;
+      t.rgba.resize(std::size_t(f.n) * std::size_t(f.ny));
+      for (int j = 0; j < f.ny; ++j)
+        for (int i = 0; i < f.n; ++i)
+          t.rgba[std::size_t(j) * std::size_t(f.n) + std::size_t(i)] = glm::vec4(
+              alone.evaluate(x(i), f.ylo + (f.yhi - f.ylo) * double(j) / double(f.ny - 1)));
+      f.visual2D.push_back(std::move(t));
+    } else {
+      TfLut t;
+      t.lo = lo, t.hi = hi;
+      t.rgba.resize(std::size_t(f.n));
+      for (int i = 0; i < f.n; ++i) t.rgba[std::size_t(i)] = glm::vec4(alone.evaluate(x(i)));
+      f.visual.push_back(std::move(t));
     }
   }
   return f;
+}
+
+glm::dvec4 BoundaryFeatures::visualAt(int feature, double z, double gradientMagnitude) const {
+  if (overGradient) return visual2D[std::size_t(feature)].sample(z, gradientMagnitude);
+  return visual[std::size_t(feature)].sample(z);
 }
 
 }  // namespace easel

@@ -15,15 +15,18 @@ void BoundaryUpload::prepare(const RenderJob& job, const ShaderKey& key, Raycast
   if (data_ != job.boundary) {
     *this = BoundaryUpload();  // free before allocating (GPU budget)
     const BoundaryFeatures& f = data.features;
+    // One row per feature, or ny rows per feature for functions over gradient magnitude.
     std::vector<glm::vec4> rows;
-    rows.reserve(std::size_t(f.count() * f.n));
     for (const TfLut& visual : f.visual)
       rows.insert(rows.end(), visual.rgba.begin(), visual.rgba.end());
+    for (const TfLut2D& visual : f.visual2D)
+      rows.insert(rows.end(), visual.rgba.begin(), visual.rgba.end());
+    const int height = f.count() * (f.overGradient ? f.ny : 1);
     features_ =
-        gl::Texture::create2D(GL_RGBA32F, f.n, f.count(), rows.size() * 16,
+        gl::Texture::create2D(GL_RGBA32F, f.n, height, rows.size() * 16,
                               "boundary-aware feature tables (" + std::to_string(f.count()) +
                                   " features of " + std::to_string(f.n) + ")");
-    glTextureSubImage2D(features_.id(), 0, 0, 0, f.n, f.count(), GL_RGBA, GL_FLOAT, rows.data());
+    glTextureSubImage2D(features_.id(), 0, 0, 0, f.n, height, GL_RGBA, GL_FLOAT, rows.data());
     // Without mipmaps the default filter leaves the texture incomplete: texelFetch reads 0.
     glTextureParameteri(features_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(features_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);

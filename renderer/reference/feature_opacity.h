@@ -5,7 +5,8 @@
 //    reconstructs;
 //  - pre-classified: those widgets' opacity at the voxels, interpolated trilinearly;
 //  - boundary-aware: the feature's contribution (classify/boundary_aware.h).
-// Opacity per unit distance, before any step correction.
+// Opacity per unit distance, before any step correction. Functions over gradient magnitude are
+// evaluated at gradient 0 on the standard paths (the measure is for 1D functions).
 #include <glm/vec3.hpp>
 #include <memory>
 #include <string>

@@ -20,6 +20,28 @@ vec4 featureRow(int row, float value) {
              f);
 }
 
+// Feature f's visual at signal value z with index-space gradient `gradient`: over (z, |grad z|)
+// for functions over gradient magnitude (TF_USES_GRADIENT: P.tfInfo.z rows per feature over
+// P.tfRangeY, interpolated as TfLut2D::sample does), else over z alone.
+vec4 featureVisual(int f, float z, vec3 gradient) {
+#ifdef TF_USES_GRADIENT
+  float g = length(mat3(P.gradientToWorld) * gradient);
+  vec2 n = vec2(P.tfRange.w, float(P.tfInfo.z));
+  vec2 u = clamp(vec2(z * P.tfRange.z - P.tfRange.x * P.tfRange.z,
+                      g * P.tfRangeY.z - P.tfRangeY.x * P.tfRangeY.z),
+                 vec2(0.0), n - 1.0);
+  ivec2 i = min(ivec2(u), ivec2(n) - 2);
+  vec2 t = u - vec2(i);
+  i.y += f * P.tfInfo.z;
+  vec4 a = mix(texelFetch(featureTex, i, 0), texelFetch(featureTex, i + ivec2(1, 0), 0), t.x);
+  vec4 b = mix(texelFetch(featureTex, i + ivec2(0, 1), 0),
+               texelFetch(featureTex, i + ivec2(1, 1), 0), t.x);
+  return mix(a, b, t.y);
+#else
+  return featureRow(f, z);
+#endif
+}
+
 // Weight of a voxel at offset d = x_i - p along one axis, and its derivative in p. The
 // derivative at d == 0 is the one of the sample's own cell.
 vec2 trilinearWeight(float d) {
@@ -58,7 +80,7 @@ KernelSums zeroSums() {
 void accumulate(inout KernelSums s, float w, vec3 gw, vec4 prob, float y) {
   s.num += (w * y) * prob;
   s.den += w * prob;
-#ifdef SHADING
+#if defined(SHADING) || defined(TF_USES_GRADIENT)
   vec4 py = prob * y;
   s.gradNumX += gw.x * py;
   s.gradNumY += gw.y * py;
@@ -92,13 +114,13 @@ bool addKernel(int f, int c, float share, KernelSums s, float weight, float orig
   float validity = smoothstep(P.boundaryBands.x, P.boundaryBands.y, den / weight);
   if (!(validity > 0.0)) return false;  // also guards the division: den >= validityLow * weight
   float offset = s.num[c] / den;
-#ifdef SHADING
+#if defined(SHADING) || defined(TF_USES_GRADIENT)
   vec3 gradNum = vec3(s.gradNumX[c], s.gradNumY[c], s.gradNumZ[c]);
   vec3 gradDen = vec3(s.gradDenX[c], s.gradDenY[c], s.gradDenZ[c]);
   gradient = (gradNum - offset * gradDen) / den;
 #endif
   if (!(share > 0.0)) return true;
-  vec4 visual = featureRow(f, origin + offset);
+  vec4 visual = featureVisual(f, origin + offset, gradient);
   float a = share * validity * visual.a;
   if (!(a > 0.0)) return true;
   rgb += a * visual.rgb;

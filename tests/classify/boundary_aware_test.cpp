@@ -109,10 +109,10 @@ TEST(BoundaryFeatures, RefusesWhatItCannotReconstruct) {
             std::string::npos);
   Widget ellipse;
   ellipse.shape = WidgetShape::Ellipse;
-  ellipse.axes = WidgetAxes::ValueGradient;
+  ellipse.axes = WidgetAxes::TwoChannels;
   ellipse.p = {40, 10, 50, 20};
   ellipse.label = "soft-tissue";
-  EXPECT_NE(message(TransferFunction({ellipse}, CombineRule::MaxOpacity)).find("2D widget"),
+  EXPECT_NE(message(TransferFunction({ellipse}, CombineRule::MaxOpacity)).find("two channels"),
             std::string::npos);
 }
 
@@ -292,6 +292,47 @@ TEST(BoundaryJob, RefusesCombinationsThatDoNotExist) {
   EXPECT_NE(refusal(job).find("computeBoundaryAware"), std::string::npos);
   job.settings.boundaryAware.sigma = -1.0;
   EXPECT_NE(refusal(job).find("sigma"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace easel
+
+namespace easel {
+namespace {
+
+// A (value, gradient magnitude) widget maps each feature's own signal and its gradient: soft
+// tissue drawn only where it is flat.
+TransferFunction flatSoftTissueTf() {
+  Widget flat = test::softWidget(0.1);
+  flat.shape = WidgetShape::Rectangle;
+  flat.axes = WidgetAxes::ValueGradient;
+  flat.p = {-150.0, 200.0, 0.0, 30.0};
+  return TransferFunction({test::airWidget(), flat, test::boneWidget()}, CombineRule::MaxOpacity,
+                          "flat soft tissue");
+}
+
+TEST(BoundaryGradient, FeaturesAreMappedOverTheirOwnGradient) {
+  const TransferFunction tf = flatSoftTissueTf();
+  const BoundaryFeatures f = BoundaryFeatures::of(tf, 256, "test");
+  ASSERT_TRUE(f.overGradient);
+  EXPECT_EQ(f.visual2D.size(), 2u);
+  EXPECT_NEAR(f.visualAt(1, 40.0, 10.0).a, 0.1, 1e-7);
+  EXPECT_EQ(f.visualAt(1, 40.0, 60.0).a, 0.0);
+  // Flat soft tissue is drawn; a soft-tissue ramp of 50 HU per voxel is not.
+  const Volume flat = test::filledVolume({10, 10, 10}, [](int, int, int) { return 40.0f; });
+  const Volume ramp =
+      test::filledVolume({10, 10, 10}, [](int i, int, int) { return float(-60 + 50 * (i % 4)); });
+  auto softAlpha = [&](const Volume& v) {
+    const auto data = computeBoundaryAware(v, tf, 256, "test", 1);
+    const BoundaryAwareReference r(v, *data, {});
+    std::vector<FeatureContribution> out;
+    EXPECT_TRUE(r.sample({4.3, 4.5, 4.5}, &out));
+    for (const FeatureContribution& c : out)
+      if (data->features.labels[std::size_t(c.feature)] == "soft-tissue") return c.alpha;
+    return 0.0;
+  };
+  EXPECT_NEAR(softAlpha(flat), 0.1, 1e-6);
+  EXPECT_EQ(softAlpha(ramp), 0.0);
 }
 
 }  // namespace

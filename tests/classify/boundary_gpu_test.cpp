@@ -89,6 +89,23 @@ TEST_F(BoundaryGpu, NonFiniteVoxelsAreTransparentAsInTheReference) {
   test::expectClose(sinusJob(f, visibleShellTf()), test::kFloatBound, "nan-voxels");
 }
 
+// A function over (value, gradient magnitude): each feature's visual reads its own gradient.
+TEST_F(BoundaryGpu, OverGradientMagnitudeMatchesTheReference) {
+  Widget flat = test::softWidget(0.15);
+  flat.shape = WidgetShape::Rectangle;
+  flat.axes = WidgetAxes::ValueGradient;
+  flat.p = {-150.0, 200.0, 0.0, 40.0};
+  const TransferFunction tf({test::airWidget(), flat, test::boneWidget(0.05)},
+                            CombineRule::MaxOpacity);
+  const Volume v = sinusVolume();
+  for (bool shading : {false, true}) {
+    RenderJob job = sinusJob(v, tf);
+    job.settings.shading = shading;
+    EXPECT_EQ(shaderKeyFor(job).defines().count("TF_USES_GRADIENT"), 1u);
+    test::expectClose(job, test::kFloatBound, shading ? "gradient-shaded" : "gradient");
+  }
+}
+
 TEST(BoundaryShaderKey, CompilesOnlyWhatTheFrameUses) {
   const Volume v = sinusVolume(16, 0.0);
   RenderJob job = sinusJob(v, visibleShellTf());
