@@ -14,13 +14,6 @@ namespace easel {
 
 namespace {
 
-// The voxel at (i, j, k) clamped to the grid, as CLAMP_TO_EDGE fetches it.
-double voxelClamped(const Volume& v, int i, int j, int k) {
-  const auto& d = v.dims();
-  return v.value(std::clamp(i, 0, d[0] - 1), std::clamp(j, 0, d[1] - 1),
-                 std::clamp(k, 0, d[2] - 1));
-}
-
 void accumulate(KernelSums& s, double w, const glm::dvec3& gw, double probability, double y) {
   const double wp = w * probability;
   s.num += wp * y;
@@ -77,17 +70,27 @@ Weight1D wideWeight(const BoundaryAwareSettings& s, double d) {
 
 NmdOptions featureSupportOptions() { return NmdOptions{4, true}; }
 
-std::vector<NmdVolume> computeFeatureSupport(const Volume& volume, const TransferFunction& tf,
-                                             const BoundaryFeatures& features, int threads) {
-  std::vector<NmdVolume> groups;
-  for (int first = 0; first < features.count(); first += 4) {
-    const int last = std::min(first + 4, features.count());
-    const std::vector<std::string> labels(features.labels.begin() + first,
-                                          features.labels.begin() + last);
-    groups.push_back(computeNmd(volume, tf, labels, featureSupportOptions(), threads));
-  }
-  return groups;
+namespace {
+
+// round(255 P) at every voxel of one group of features; NaN voxels 0 (their samples are
+// dropped anyway).
+VoxelProbabilities quantiseVoxels(const Volume& volume,
+                                  const std::vector<std::vector<float>>& perVoxel) {
+  VoxelProbabilities g;
+  g.dims = volume.dims();
+  g.features = int(perVoxel.size());
+  g.texelChannels = NmdVolume::texelChannelsFor(g.features);
+  g.texels.assign(volume.voxelCount() * std::size_t(g.texelChannels), 0);
+  for (std::size_t c = 0; c < perVoxel.size(); ++c)
+    for (std::size_t v = 0; v < perVoxel[c].size(); ++v) {
+      const float p = perVoxel[c][v];
+      g.texels[v * std::size_t(g.texelChannels) + c] = std::uint8_t(
+          std::lround(255.0 * std::clamp(std::isfinite(p) ? double(p) : 0.0, 0.0, 1.0)));
+    }
+  return g;
 }
+
+}  // namespace
 
 std::shared_ptr<const BoundaryAwareData> computeBoundaryAware(const Volume& volume,
                                                               const TransferFunction& tf,
@@ -97,34 +100,23 @@ std::shared_ptr<const BoundaryAwareData> computeBoundaryAware(const Volume& volu
   const auto start = std::chrono::steady_clock::now();
   auto data = std::make_shared<BoundaryAwareData>();
   data->features = BoundaryFeatures::of(tf, tableSize, where);
-  data->support = computeFeatureSupport(volume, tf, data->features, threads);
-  data->probabilities = computeVoxelProbabilities(volume, tf, data->features);
+  const MaterialClassifiers classifiers(tf);
+  const NmdGrid grid = NmdGrid::forVolume(volume.dims(), featureSupportOptions());
+  const std::vector<std::string>& labels = data->features.labels;
+  for (std::size_t first = 0; first < labels.size(); first += 4) {
+    const std::vector<std::string> group(
+        labels.begin() + std::ptrdiff_t(first),
+        labels.begin() + std::ptrdiff_t(std::min(first + 4, labels.size())));
+    // Each feature's P per voxel once: the support averages it, the kernels read it.
+    std::vector<std::vector<float>> perVoxel;
+    for (const std::string& label : group)
+      perVoxel.push_back(materialProbabilities(volume, classifiers, label));
+    data->support.push_back(nmdFromProbabilities(grid, group, perVoxel, threads));
+    data->probabilities.push_back(quantiseVoxels(volume, perVoxel));
+  }
   data->milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return data;
-}
-
-std::vector<VoxelProbabilities> computeVoxelProbabilities(const Volume& volume,
-                                                          const TransferFunction& tf,
-                                                          const BoundaryFeatures& features) {
-  const MaterialClassifiers classifiers(tf);
-  std::vector<VoxelProbabilities> groups;
-  for (int first = 0; first < features.count(); first += 4) {
-    VoxelProbabilities g;
-    g.dims = volume.dims();
-    g.features = std::min(4, features.count() - first);
-    g.texelChannels = NmdVolume::texelChannelsFor(g.features);
-    g.texels.assign(volume.voxelCount() * std::size_t(g.texelChannels), 0);
-    for (int c = 0; c < g.features; ++c) {
-      const std::vector<float> p =
-          materialProbabilities(volume, classifiers, features.labels[std::size_t(first + c)]);
-      for (std::size_t v = 0; v < p.size(); ++v)  // NaN voxels: 0 (their samples are dropped)
-        g.texels[v * std::size_t(g.texelChannels) + std::size_t(c)] = std::uint8_t(
-            std::lround(255.0 * std::clamp(std::isfinite(p[v]) ? double(p[v]) : 0.0, 0.0, 1.0)));
-    }
-    groups.push_back(std::move(g));
-  }
-  return groups;
 }
 
 BoundaryAwareReference::BoundaryAwareReference(const Volume& volume, const BoundaryAwareData& data,
@@ -142,11 +134,8 @@ BoundaryAwareReference::BoundaryAwareReference(const Volume& volume, const Bound
                 " probability volumes for " + std::to_string(data.features.count()) + " features");
 }
 
-double BoundaryAwareReference::probability(int feature, int i, int j, int k) const {
-  const auto& d = volume_.dims();
-  return probabilities_[std::size_t(feature / 4)].at(feature % 4, std::clamp(i, 0, d[0] - 1),
-                                                     std::clamp(j, 0, d[1] - 1),
-                                                     std::clamp(k, 0, d[2] - 1));
+double BoundaryAwareReference::probability(int feature, const glm::ivec3& voxel) const {
+  return probabilities_[std::size_t(feature / 4)].at(feature % 4, voxel.x, voxel.y, voxel.z);
 }
 
 std::array<double, kMaxBoundaryFeatures> BoundaryAwareReference::support(
@@ -191,14 +180,17 @@ bool BoundaryAwareReference::sample(const glm::dvec3& p,
   // Sums of w P (y - y0) rather than w P y: a uniform neighbourhood then gives z = y0 and a
   // zero gradient exactly (float sums of large values leave rounding noise that shading would
   // turn into speckle).
-  const double origin = voxelClamped(volume_, int(b.x), int(b.y), int(b.z));
+  const double origin = volume_.valueClamped(int(b.x), int(b.y), int(b.z));
   std::array<KernelSums, kMaxBoundaryFeatures> tri{}, wide{};
   double triWeight = 0.0, wideWeightSum = 0.0;
   for (int oz = lo.z; oz <= hi.z; ++oz)
     for (int oy = lo.y; oy <= hi.y; ++oy)
       for (int ox = lo.x; ox <= hi.x; ++ox) {
-        const int i = int(b.x) + ox, j = int(b.y) + oy, kk = int(b.z) + oz;
-        const double y = voxelClamped(volume_, i, j, kk);
+        // Clamped to the grid once, for the value and the probabilities alike.
+        const glm::ivec3 voxel = glm::clamp(
+            glm::ivec3(b) + glm::ivec3(ox, oy, oz), glm::ivec3(0),
+            glm::ivec3(volume_.dims()[0] - 1, volume_.dims()[1] - 1, volume_.dims()[2] - 1));
+        const double y = volume_.value(voxel.x, voxel.y, voxel.z);
         if (!std::isfinite(y)) return false;
         const glm::dvec3 d = glm::dvec3(ox, oy, oz) - fr;
         double wt = 0.0, ww = 0.0;
@@ -214,7 +206,7 @@ bool BoundaryAwareReference::sample(const glm::dvec3& p,
         for (int f = 0; f < nf; ++f) {
           const std::size_t k = std::size_t(f);
           if (!(F[k] > 0.0)) continue;
-          const double prob = probability(f, i, j, kk);
+          const double prob = probability(f, voxel);
           if (inner && beta[k] > 0.0) accumulate(tri[k], wt, gt, prob, y - origin);
           if (anyWide && beta[k] < 1.0) accumulate(wide[k], ww, gw, prob, y - origin);
         }

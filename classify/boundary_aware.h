@@ -66,10 +66,6 @@ struct FeatureContribution {
   double support = 0.0, beta = 0.0;  // for tests and --explain
 };
 
-// The features' support volumes, up to four features each (NMD texels hold four channels):
-// features 4k .. 4k + 3 in volume k.
-std::vector<NmdVolume> computeFeatureSupport(const Volume& volume, const TransferFunction& tf,
-                                             const BoundaryFeatures& features, int threads = 0);
 NmdOptions featureSupportOptions();  // 4^3 blocks, half overlap (stride 2)
 
 // P(f | y_i) at every voxel, round(255 P), features 4k .. 4k + 3 in group k (1, 2 or 4
@@ -89,11 +85,9 @@ struct VoxelProbabilities {
   }
 };
 
-std::vector<VoxelProbabilities> computeVoxelProbabilities(const Volume& volume,
-                                                          const TransferFunction& tf,
-                                                          const BoundaryFeatures& features);
-
-// What a boundary-aware frame derives from its volume and function (RenderJob::boundary).
+// What a boundary-aware frame derives from its volume and function (RenderJob::boundary). Both
+// the support and the voxel probabilities come from one P(f | y_i) per voxel and feature, in
+// groups of four features (NMD texels hold four channels): features 4k .. 4k + 3 in group k.
 struct BoundaryAwareData {
   BoundaryFeatures features;
   std::vector<NmdVolume> support;
@@ -118,7 +112,7 @@ class BoundaryAwareReference {
   std::array<double, kMaxBoundaryFeatures> support(const glm::dvec3& p) const;
 
  private:
-  double probability(int feature, int i, int j, int k) const;
+  double probability(int feature, const glm::ivec3& voxel) const;  // voxel within the grid
 
   const Volume& volume_;
   const BoundaryFeatures& features_;

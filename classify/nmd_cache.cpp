@@ -92,11 +92,18 @@ NmdVolume computeNmd(const Volume& volume, const TransferFunction& tf,
                      const std::vector<std::string>& materials, const NmdOptions& options,
                      int threads) {
   const MaterialClassifiers classifiers(tf);
-  const NmdGrid grid = NmdGrid::forVolume(volume.dims(), options);
-  std::vector<std::vector<std::uint8_t>> channels;
+  std::vector<std::vector<float>> perVoxel;
   for (const std::string& m : materials)
-    channels.push_back(
-        quantiseNmd(blockAverages(materialProbabilities(volume, classifiers, m), grid, threads)));
+    perVoxel.push_back(materialProbabilities(volume, classifiers, m));
+  return nmdFromProbabilities(NmdGrid::forVolume(volume.dims(), options), materials, perVoxel,
+                              threads);
+}
+
+NmdVolume nmdFromProbabilities(const NmdGrid& grid, const std::vector<std::string>& materials,
+                               const std::vector<std::vector<float>>& perVoxel, int threads) {
+  std::vector<std::vector<std::uint8_t>> channels;
+  for (const std::vector<float>& p : perVoxel)
+    channels.push_back(quantiseNmd(blockAverages(p, grid, threads)));
   std::vector<const std::vector<std::uint8_t>*> ordered;
   for (const auto& c : channels) ordered.push_back(&c);
   return assemble(grid, materials, ordered);

@@ -59,5 +59,9 @@ class NmdCache {
 NmdVolume computeNmd(const Volume& volume, const TransferFunction& tf,
                      const std::vector<std::string>& materials, const NmdOptions& options,
                      int threads = 0);
+// The same from the materials' per-voxel probabilities (materialProbabilities in
+// classify/nmd_encoder.h), one vector per material, for callers that need those too.
+NmdVolume nmdFromProbabilities(const NmdGrid& grid, const std::vector<std::string>& materials,
+                               const std::vector<std::vector<float>>& perVoxel, int threads = 0);
 
 }  // namespace easel

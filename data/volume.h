@@ -8,6 +8,7 @@
 // Voxel (i,j,k) has its centre at voxelToWorld * (i,j,k,1); the volume's box spans
 // [-0.5, dims-0.5] in index space. voxelToWorld is a general affine: direction cosines, spacing,
 // and shear (gantry tilt) are all represented by it, never by resampling.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -65,6 +66,12 @@ class Volume {
   // Physical value (HU for CT): stored * slope + intercept.
   double value(int i, int j, int k, int c = 0) const {
     return stored(i, j, k, c) * rescaleSlope + rescaleIntercept;
+  }
+  // The physical value with indices clamped to the grid, as a CLAMP_TO_EDGE texture fetch reads
+  // it: what every CPU kernel reads at and beyond the volume's faces.
+  double valueClamped(int i, int j, int k) const {
+    return value(std::clamp(i, 0, dims_[0] - 1), std::clamp(j, 0, dims_[1] - 1),
+                 std::clamp(k, 0, dims_[2] - 1));
   }
 
   // Geometry.

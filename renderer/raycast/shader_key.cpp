@@ -102,21 +102,19 @@ ShaderKey shaderKeyFor(const RenderJob& job) {
     k.boundaryFeatures = job.boundary->features.count();
     k.wideTent = s.boundaryAware.wideKernel == WideKernel::Tent;
     k.wideFootprint4 = s.boundaryAware.footprint == 4;
-    k.additive = tf.combineRule() == CombineRule::Additive;
-    k.opacityPerSample = true;  // validity scales each feature before the correction
   } else if (job.groupTables()) {
     k.tfSource = TfSource::GroupTables;
-    k.additive = tf.combineRule() == CombineRule::Additive;
-    k.opacityPerSample = true;  // the factors come after the lookup; correction after them
   } else if (job.analyticEvaluation()) {
     k.tfSource = TfSource::Analytic;
-    k.additive = tf.combineRule() == CombineRule::Additive;
     for (const Widget& w : tf.widgets())
       if (w.enabled && w.role == WidgetRole::Visual) k.widgetShapes |= std::uint8_t(1u << int(w.shape));
-    k.opacityPerSample = true;  // there is no table to hold corrected opacities
   } else {
     k.tfSource = tf.is2D() ? TfSource::Table2D : TfSource::Table1D;
   }
+  // Paths that combine contributions in the shader (no baked table) combine by the TF's rule.
+  const bool table = k.tfSource == TfSource::Table1D || k.tfSource == TfSource::Table2D;
+  k.additive = !table && tf.combineRule() == CombineRule::Additive;
+  k.opacityPerSample = job.correctsPerSample();  // the same decision as the CPU reference
   if (s.classification == Classification::PreIntegrated) {
     k.opacityPerSample = false;  // the segment table integrates over the step itself
     // A skipped brick's last sample would start the next segment: see docs/architecture.md.

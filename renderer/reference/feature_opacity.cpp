@@ -55,7 +55,7 @@ double FeatureOpacity::at(const glm::dvec3& p) const {
     double a = 0.0;
     for (int n = 0; n < 8; ++n) {
       const int ox = n & 1, oy = (n >> 1) & 1, oz = (n >> 2) & 1;
-      const double y = fetchClamped(v, int(b.x) + ox, int(b.y) + oy, int(b.z) + oz);
+      const double y = v.valueClamped(int(b.x) + ox, int(b.y) + oy, int(b.z) + oz);
       if (!std::isfinite(y)) return 0.0;
       a += s.alone.evaluate(y).a * (ox ? f.x : 1 - f.x) * (oy ? f.y : 1 - f.y) *
            (oz ? f.z : 1 - f.z);

@@ -5,17 +5,9 @@
 
 namespace easel {
 
-double fetchClamped(const Volume& v, int i, int j, int k) {
-  const auto& d = v.dims();
-  i = std::clamp(i, 0, d[0] - 1);
-  j = std::clamp(j, 0, d[1] - 1);
-  k = std::clamp(k, 0, d[2] - 1);
-  return v.value(i, j, k);
-}
-
 double sampleNearest(const Volume& v, const glm::dvec3& p) {
-  return fetchClamped(v, int(std::floor(p.x + 0.5)), int(std::floor(p.y + 0.5)),
-                      int(std::floor(p.z + 0.5)));
+  return v.valueClamped(int(std::floor(p.x + 0.5)), int(std::floor(p.y + 0.5)),
+                          int(std::floor(p.z + 0.5)));
 }
 
 // Taps clamp to the edge, exactly as a GL sampler with CLAMP_TO_EDGE: beyond the outermost voxel
@@ -35,7 +27,7 @@ double sampleTrilinear(const Volume& v, const glm::dvec3& p) {
     for (int dy = 0; dy < 2; ++dy)
       for (int dx = 0; dx < 2; ++dx) {
         const double w = (dx ? f.x : 1.0 - f.x) * (dy ? f.y : 1.0 - f.y) * (dz ? f.z : 1.0 - f.z);
-        acc += w * fetchClamped(v, i + dx, j + dy, k + dz);
+        acc += w * v.valueClamped(i + dx, j + dy, k + dz);
       }
   return acc;
 }
@@ -61,7 +53,7 @@ double sampleBSpline64(const Volume& v, const glm::dvec3& p) {
   for (int c = 0; c < 4; ++c)
     for (int bb = 0; bb < 4; ++bb)
       for (int a = 0; a < 4; ++a)
-        acc += wx[a] * wy[bb] * wz[c] * fetchClamped(v, i + a - 1, j + bb - 1, k + c - 1);
+        acc += wx[a] * wy[bb] * wz[c] * v.valueClamped(i + a - 1, j + bb - 1, k + c - 1);
   return acc;
 }
 

@@ -7,9 +7,6 @@
 
 namespace easel {
 
-// Clamp-to-edge voxel fetch, physical value (stored * slope + intercept).
-double fetchClamped(const Volume& v, int i, int j, int k);
-
 double sampleNearest(const Volume& v, const glm::dvec3& p);
 double sampleTrilinear(const Volume& v, const glm::dvec3& p);
 // Uniform cubic B-spline, the direct 4x4x4 = 64-tap sum.

@@ -96,7 +96,7 @@ glm::dvec4 classifyAt(const RenderJob& job, const Prepared& prep, const glm::dve
 glm::dvec4 preClassify(const RenderJob& job, const Prepared& prep, const glm::dvec3& p) {
   const Volume& vol = *job.volume;
   auto voxel = [&](int i, int j, int k) {
-    const double v = fetchClamped(vol, i, j, k);
+    const double v = vol.valueClamped(i, j, k);
     if (!std::isfinite(v)) return glm::dvec4(0.0, 0.0, 0.0, -1.0);
     const glm::dvec4 c = classify(job, prep, v, 0.0);
     return glm::dvec4(glm::dvec3(c) * c.a, c.a);
