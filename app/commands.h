@@ -12,5 +12,7 @@ void addRenderCommand(CLI::App& app, int& exitCode);
 void addInfoCommand(CLI::App& app, int& exitCode);
 void addViewCommand(CLI::App& app, int& exitCode);
 void addQualityCommand(CLI::App& app, int& exitCode);
+void addVesselnessCommand(CLI::App& app, int& exitCode);
+void addTuneVesselsCommand(CLI::App& app, int& exitCode);
 
 }  // namespace easel::app

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   easel::app::addInfoCommand(app, exitCode);
   easel::app::addViewCommand(app, exitCode);
   easel::app::addQualityCommand(app, exitCode);
+  easel::app::addVesselnessCommand(app, exitCode);
+  easel::app::addTuneVesselsCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/condition_options.h"
 #include "app/options.h"
+#include "app/vessel_options.h"
 #include "data/error.h"
 #include "data/io/load_volume.h"
 #include "fusion/render/fused_frame.h"
@@ -40,6 +41,7 @@ struct RenderOptions {
   bool explain = false;
   CommonRenderOptions common;
   ConditionOptions conditions;
+  VesselOptions vessels;
 };
 
 // The output must never replace or land inside a study the scene reads.
@@ -103,8 +105,9 @@ void printNmd(const NmdVolume& nmd, const NmdUpdateStats& update) {
 }
 
 RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
-  Frame frame =
-      prepareFrame(scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); });
+  Frame frame = prepareFrame(
+      scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); },
+      stderrProgress());
   for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
 
   RenderResult r;
@@ -140,6 +143,7 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
                                                  : "left out (it only pays below 85%)");
       if (frame.job.nmd) printNmd(*frame.job.nmd, frame.nmdCache.lastUpdate());
       if (frame.job.boundary) printBoundaryAware(*frame.job.boundary);
+      printVesselShift(frame);
       std::printf("variants compiled:\n");
       for (const auto& v : raycaster.compiledVariants()) std::printf("  %s\n", v.c_str());
       printAllocations();
@@ -214,6 +218,7 @@ void run(const RenderOptions& o) {
     for (auto& v : scene.volumes) v.transferFunction = o.preset;
   applyTransferFunctionFile(o.common, scene);
   applyCommonOptions(o.common, scene.render);
+  applyVesselOptions(o.vessels, scene);
   std::string output = o.output.empty() ? scene.output : o.output;
   if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
 
@@ -260,6 +265,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--stats", o->statsFile, "Write timing and sample counts as JSON");
   addCommonRenderOptions(*cmd, o->common);
   addConditionOptions(*cmd, o->conditions);
+  addVesselOptions(*cmd, o->vessels);
   cmd->callback([o, &exitCode] {
     run(*o);
     exitCode = 0;

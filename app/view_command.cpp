@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "app/condition_options.h"
 #include "app/options.h"
+#include "app/vessel_options.h"
 #include "data/io/load_volume.h"
 #include "fusion/render/fused_frame.h"
 #include "fusion/render/fused_raycaster.h"
@@ -33,6 +34,7 @@ struct ViewOptions {
   bool exitAfterFirstFrame = false;
   CommonRenderOptions common;
   ConditionOptions conditions;
+  VesselOptions vessels;
 };
 
 // Rotates the eye about the target: yaw about the camera's up axis, pitch about its right axis.
@@ -57,6 +59,7 @@ void run(const ViewOptions& o) {
   Scene scene = sceneForInput(o.input);
   applyTransferFunctionFile(o.common, scene);
   applyCommonOptions(o.common, scene.render);
+  applyVesselOptions(o.vessels, scene);
   if (o.common.size.empty()) scene.render.width = scene.render.height = 512;
   refuseConditionOptionsForFusion(o.conditions, scene);
   // What the window draws, behind one call: the single-volume raycaster, or the fused one for
@@ -66,7 +69,8 @@ void run(const ViewOptions& o) {
   if (needsFusion(scene)) fused = std::make_unique<FusedFrame>(prepareFusedFrame(scene));
   else
     single = std::make_unique<Frame>(prepareFrame(
-        scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); }));
+        scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); },
+        stderrProgress()));
   RenderSettings& settings = fused ? fused->job.settings : single->job.settings;
   Camera& camera = fused ? fused->job.camera : single->job.camera;
   auto ctx = gl::createWindowContext(settings.width, settings.height, "Easel - " + o.input, true);
@@ -172,6 +176,7 @@ void addViewCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--exit", o->exitAfterFirstFrame, "Exit after the first frame (with --screenshot)");
   addCommonRenderOptions(*cmd, o->common);
   addConditionOptions(*cmd, o->conditions);
+  addVesselOptions(*cmd, o->vessels);
   cmd->callback([o, &exitCode] {
     run(*o);
     exitCode = 0;

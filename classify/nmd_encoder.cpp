@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "classify/parallel_for.h"
 #include "data/error.h"
 #include "tf/labels.h"
 
@@ -30,19 +31,6 @@ void checkScalar(const Volume& v) {
   if (v.components() != 1)
     throw Error("neighbourhood meta-data is computed from scalar volumes; '" + v.source + "' has " +
                 std::to_string(v.components()) + " components");
-}
-
-template <class F>
-void parallelFor(int n, int threads, const F& body) {
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, n));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (int i = t; i < n; i += threads) body(i);
-    });
-  for (int i = 0; i < n; i += threads) body(i);
-  for (auto& th : pool) th.join();
 }
 
 // Sums of get(in[i]) along one axis over each block's span: `in` has dims `d`, the result has

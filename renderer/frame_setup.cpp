@@ -1,6 +1,7 @@
 #include "renderer/frame_setup.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "data/error.h"
 #include "data/io/load_volume.h"
@@ -74,7 +75,8 @@ Scene sceneForInput(const std::string& input) {
   return scene;
 }
 
-Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust) {
+Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust,
+                   const Progress& progress) {
   if (scene.volumes.empty()) throw Error(scene.path + ": the scene has no volume to render");
   std::vector<const VolumeEntry*> visible;
   for (const VolumeEntry& v : scene.volumes)
@@ -89,6 +91,7 @@ Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust) {
                 "(fusion/render/fused_frame.h), not the single-volume one");
   Frame f;
   f.scene = scene;
+  f.entry = int(visible[0] - scene.volumes.data());
   f.volume = std::make_unique<Volume>(loadSceneVolume(*visible[0]));
   f.transferFunction = resolveTransferFunction(scene, *visible[0], *f.volume);
   if (adjust) adjust(f.transferFunction);
@@ -97,8 +100,59 @@ Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust) {
   f.job.settings = scene.render;
   setTransferFunction(f.job, f.transferFunction);
   updateConditions(f);
+  updateVesselShift(f, progress);
   f.job.checkSupported();
   return f;
+}
+
+ScalarGrid loadShiftField(const std::string& path) {
+  const Volume v = loadVolume(path);
+  if (v.components() != 1)
+    throw InputError(path, "a vessel shift field has one value per voxel; this file has " +
+                               std::to_string(v.components()) + " components");
+  std::size_t replaced = 0;
+  ScalarGrid g = physicalValues(v, &replaced);
+  if (replaced > 0)
+    throw InputError(path, std::to_string(replaced) +
+                               " shifts are NaN or infinite; a shift field must be finite");
+  for (float x : g.v)
+    if (std::abs(x) > 1e5f)
+      throw InputError(path, "holds a shift of " + std::to_string(x) +
+                                 " HU; shifts beyond 1e5 HU are not a shift field");
+  return g;
+}
+
+void updateVesselShift(Frame& frame, const Progress& progress) {
+  RenderJob& job = frame.job;
+  job.vesselShift = VesselShiftJob();
+  frame.shiftSource.clear();
+  frame.shiftCache = ShiftCacheReport();
+  frame.shiftStats = VesselShiftStats();
+  const VolumeEntry& entry = frame.scene.volumes.at(std::size_t(frame.entry));
+  const VesselShiftSettings& s = entry.vesselShift;
+  if (!s.enabled) return;
+  const std::string where = entry.where.empty() ? frame.scene.path : entry.where;
+  s.validate(where);
+  VesselShiftJob& vs = job.vesselShift;
+  vs.widget = vesselWidgetIndex(job.tf, s.widget, where);
+  vs.strength = s.strength;
+  vs.colourByShift = s.colourByShift;
+  vs.colourRange = s.colourRange;
+  if (!s.field.empty()) {
+    vs.field = std::make_shared<const ScalarGrid>(loadShiftField(s.field));
+    frame.shiftSource = s.field;
+    return;
+  }
+  const Widget& w = job.tf.widgets()[std::size_t(vs.widget)];
+  if (s.cache) {
+    vs.field = std::make_shared<const ScalarGrid>(cachedVesselShifts(
+        *job.volume, w, s.tuning, where, progress, &frame.shiftCache, &frame.shiftStats));
+    frame.shiftSource = frame.shiftCache.file.string();
+  } else {
+    VesselShiftField tuned = tuneVesselShifts(*job.volume, w, s.tuning, where, progress);
+    frame.shiftStats = tuned.stats;
+    vs.field = std::make_shared<const ScalarGrid>(std::move(tuned.shift));
+  }
 }
 
 void setSpatialConditions(Frame& frame, SpatialConditions conditions) {

@@ -8,6 +8,8 @@
 
 #include "data/scene/scene.h"
 #include "classify/nmd_cache.h"
+#include "classify/progress.h"
+#include "classify/vessel_shift_cache.h"
 #include "data/volume.h"
 #include "renderer/render_job.h"
 #include "tf/transfer_function.h"
@@ -40,6 +42,11 @@ struct Frame {
   RenderJob job;
   // The NMD of the function's spatial conditions: call updateConditions after changing it.
   NmdCache nmdCache;
+  int entry = 0;  // the drawn volume's index in scene.volumes
+  // Vessel shifts (updateVesselShift): where the field came from, and what tuning it cost.
+  std::string shiftSource;  // the field file, or the cache file
+  ShiftCacheReport shiftCache;
+  VesselShiftStats shiftStats;
 };
 
 // Recomputes (only what changed of) the job's neighbourhood meta-data for its function, and
@@ -48,6 +55,13 @@ void updateConditions(Frame& frame);
 // The job's boundary-aware features and their support for its function and settings (none when
 // its reconstruction is standard): call after changing either.
 void updateBoundaryAware(Frame& frame);
+// The job's vessel shifts for its volume entry's "vessel_shift" (none without one): the field
+// read from its file, or tuned for the function's vessel widget (through the disk cache unless
+// the entry turns it off). Call after changing the function or the entry's shift settings.
+void updateVesselShift(Frame& frame, const Progress& progress = {});
+// A shift field file as a grid: one finite scalar per voxel, |shift| <= 1e5 HU, else
+// InputError naming the file.
+ScalarGrid loadShiftField(const std::string& path);
 // Gives the frame's function these conditions (validated) and updates the job and its NMD.
 void setSpatialConditions(Frame& frame, SpatialConditions conditions);
 
@@ -58,6 +72,7 @@ using FunctionAdjustment = std::function<void(TransferFunction&)>;
 
 // Loads and resolves a single-volume scene. Scenes this renderer cannot draw yet (several
 // volumes, meshes) are refused with a message saying so, never drawn partially.
-Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust = {});
+Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust = {},
+                   const Progress& progress = {});
 
 }  // namespace easel

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/matrix.hpp>
+
 #include "data/error.h"
 
 namespace easel {
@@ -17,7 +19,41 @@ ConditionTables RenderJob::conditionTables(const ConditionProgram& program) cons
   return bakeConditionTables(tf, program, lut.lo, lut.hi, settings.tfTableSize);
 }
 
+glm::dmat4 VesselShiftJob::volumeToField(const Volume& v) const {
+  return glm::inverse(field->voxelToWorld) * v.voxelToWorld;
+}
+
+glm::dvec2 VesselShiftJob::range() const {
+  glm::dvec2 r(0.0);
+  if (!field) return r;
+  for (float s : field->v) {
+    r.x = std::min(r.x, strength * double(s));
+    r.y = std::max(r.y, strength * double(s));
+  }
+  return r;
+}
+
+ShiftTables RenderJob::shiftTables() const {
+  return bakeShiftTables(tf, vesselShift.widget, lut.lo, lut.hi, settings.tfTableSize);
+}
+
 double RenderJob::maxOpacity(double a, double b) const {
+  if (shifted()) {
+    // The widgets' bounds, the vessel widget's over the shifted interval, widened by one table
+    // step each side: the tables interpolate between entries read inside that interval.
+    const glm::dvec2 r = vesselShift.range();
+    const double slack = (lut.hi - lut.lo) / std::max(1, settings.tfTableSize - 1);
+    double top = 0.0, sum = 0.0;
+    for (std::size_t i = 0; i < tf.widgets().size(); ++i) {
+      const Widget& w = tf.widgets()[i];
+      const double m = int(i) == vesselShift.widget
+                           ? w.maxOpacity(a - slack + r.x, b + slack + r.y)
+                           : w.maxOpacity(a - slack, b + slack);
+      top = std::max(top, m);
+      sum += m;
+    }
+    return tf.combineRule() == CombineRule::Additive ? std::min(1.0, sum) : top;
+  }
   if (analyticEvaluation() || tf.is2D() || conditioned()) return tf.maxOpacity(a, b);
   return lut.maxOpacity(a, b);
 }
@@ -72,6 +108,33 @@ void RenderJob::checkSupported() const {
     throw Error("render job has no transfer-function table");
   if (conditioned()) checkConditions(name);
   if (boundaryAware()) checkBoundaryAware(name);
+  if (shifted()) checkVesselShift(name);
+}
+
+void RenderJob::checkVesselShift(const std::string& name) const {
+  if (settings.classification != Classification::Post)
+    throw Error("vessel shifts move the vessel widget per sample after reconstruction: use "
+                "classification \"post\"");
+  if (tf.is2D())
+    throw Error(name + " is 2D; vessel shifts move a 1D vessel widget along the value axis");
+  if (analyticEvaluation())
+    throw Error("vessel shifts are evaluated through tables: use tf_evaluation \"table\"");
+  if (conditioned())
+    throw Error(name + " has spatial conditions; they are not combined with vessel shifts: use "
+                "one or the other");
+  if (boundaryAware())
+    throw Error("vessel shifts are not combined with boundary-aware reconstruction: use one or "
+                "the other");
+  const int w = vesselShift.widget;
+  if (w < 0 || w >= int(tf.widgets().size()) || tf.widgets()[std::size_t(w)].is2D() ||
+      tf.widgets()[std::size_t(w)].role != WidgetRole::Visual)
+    throw Error(name + ": the vessel shift names widget " + std::to_string(w) +
+                ", which is not a drawn 1D widget of the function");
+  if (!(vesselShift.strength >= 0.0 && vesselShift.strength <= 1.0))
+    throw Error("vessel shift strength " + std::to_string(vesselShift.strength) +
+                " must lie in [0, 1]");
+  if (!(vesselShift.colourRange > 0.0))
+    throw Error("vessel shift colour range must be positive");
 }
 
 void RenderJob::checkBoundaryAware(const std::string& name) const {

@@ -20,9 +20,11 @@
 #include "data/volume.h"
 #include "classify/boundary_aware.h"
 #include "classify/nmd.h"
+#include "classify/scalar_grid.h"
 #include "tf/condition_tables.h"
 #include "tf/preintegration.h"
 #include "tf/transfer_function.h"
+#include "tf/vessel_shift_tables.h"
 
 namespace easel {
 
@@ -31,6 +33,20 @@ struct ShadingParams {
   double diffuse = 0.7;
   double specular = 0.25;
   double shininess = 24.0;
+};
+
+// Local shifts of the vessel widget (classify/vessel_shift.h, docs/vessels.md): the widget
+// reads value + strength * s(x), s trilinear in `field` (HU on its own lattice, clamped to its
+// edges) at the sample's position.
+struct VesselShiftJob {
+  std::shared_ptr<const ScalarGrid> field;  // null: no shifts
+  int widget = -1;                           // index into the function's widgets
+  double strength = 1.0;                     // k in [0, 1]
+  bool colourByShift = false;                // the widget's colour from shiftColour(k s)
+  double colourRange = 300.0;                // HU
+  // The field's index at the volume's index p: inverse(field->voxelToWorld) * voxelToWorld.
+  glm::dmat4 volumeToField(const Volume& volume) const;
+  glm::dvec2 range() const;  // of strength * s over the field, including 0
 };
 
 struct RenderJob {
@@ -50,7 +66,16 @@ struct RenderJob {
   // support over this volume; null otherwise. computeBoundaryAware derives it (prepareFrame does).
   std::shared_ptr<const BoundaryAwareData> boundary;
 
+  VesselShiftJob vesselShift;
+
   bool boundaryAware() const { return settings.reconstruction == Reconstruction::BoundaryAware; }
+  // Whether frames read the shift field: strength 0 without colour coding is the plain function,
+  // drawn by the plain path.
+  bool shifted() const {
+    return vesselShift.field && (vesselShift.strength > 0.0 || vesselShift.colourByShift);
+  }
+  // The two-group tables of a shifted frame over the 1D table's domain, not corrected.
+  ShiftTables shiftTables() const;
 
   bool conditioned() const { return !tf.conditions.empty(); }
   // Spatial conditions act on each widget's contribution, which one table has already combined:
@@ -73,7 +98,8 @@ struct RenderJob {
   // Corrections the frame makes per sample whatever the setting: after per-widget conditions,
   // after a boundary-aware feature's validity, and where no table holds corrected opacities.
   bool correctsPerSample() const {
-    return opacityPerSample() || analyticEvaluation() || conditioned() || boundaryAware();
+    return opacityPerSample() || analyticEvaluation() || conditioned() || boundaryAware() ||
+           shifted();
   }
   // The table both renderers sample: opacities corrected per entry for this step, unless the
   // correction happens per sample.
@@ -96,12 +122,15 @@ struct RenderJob {
   // classification with the cubic kernel or of a 2D function, two-channel functions (their
   // volumes come with dual-energy support); spatial conditions other than post-classified
   // with the NMD of their materials over this volume; boundary-aware reconstruction other than
-  // post-classified and trilinear, or without its features' support over this volume.
+  // post-classified and trilinear, or without its features' support over this volume; vessel
+  // shifts other than post-classified through tables of a 1D function without conditions or
+  // boundary-aware reconstruction, or naming no drawn 1D widget.
   void checkSupported() const;
 
  private:
   void checkConditions(const std::string& name) const;
   void checkBoundaryAware(const std::string& name) const;
+  void checkVesselShift(const std::string& name) const;
 };
 
 // The job for the table resolution in `settings`: bakes `tf` (1D functions) and keeps it.

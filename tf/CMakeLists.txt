@@ -12,6 +12,7 @@ add_library(easel_tf
   spatial_conditions_json.cpp
   condition_program.cpp
   condition_tables.cpp
+  vessel_shift_tables.cpp
   labels.cpp
   tf_file.cpp
   presets.cpp

@@ -10,21 +10,22 @@
 
 namespace easel {
 
-ConditionTables bakeConditionTables(const TransferFunction& tf, const ConditionProgram& program,
-                                    double lo, double hi, int n) {
-  if (n < 2) throw Error("a conditioned transfer-function table needs at least 2 entries");
+ConditionTables bakeWidgetGroups(const TransferFunction& tf,
+                                 const std::function<int(const Widget&)>& groupOf, int groups,
+                                 double lo, double hi, int n) {
+  if (n < 2) throw Error("a grouped transfer-function table needs at least 2 entries");
   ConditionTables t;
   t.lo = lo;
   t.hi = hi > lo ? hi : lo + 1.0;
   t.n = n;
-  t.groups = 1 + int(program.rules.size());
+  t.groups = groups;
   t.rgba.assign(std::size_t(2 * t.groups) * std::size_t(n), glm::vec4(0.0f));
   for (int e = 0; e < n; ++e) {
     const double v = t.lo + (t.hi - t.lo) * e / (n - 1);
     for (const Widget& w : tf.widgets()) {
       const double a = w.opacityAt(v);
       if (!(a > 0.0)) continue;
-      const int g = program.ruleOf(w) + 1;
+      const int g = groupOf(w);
       glm::vec4& ws = t.rgba[std::size_t(2 * g) * std::size_t(n) + std::size_t(e)];
       glm::vec4& top = t.rgba[std::size_t(2 * g + 1) * std::size_t(n) + std::size_t(e)];
       ws += glm::vec4(glm::vec3(w.colourAt(v) * a), float(a));
@@ -32,6 +33,13 @@ ConditionTables bakeConditionTables(const TransferFunction& tf, const ConditionP
     }
   }
   return t;
+}
+
+ConditionTables bakeConditionTables(const TransferFunction& tf, const ConditionProgram& program,
+                                    double lo, double hi, int n) {
+  return bakeWidgetGroups(
+      tf, [&](const Widget& w) { return program.ruleOf(w) + 1; }, 1 + int(program.rules.size()),
+      lo, hi, n);
 }
 
 glm::dvec4 ConditionTables::sample(double value, const ConditionProgram& program,

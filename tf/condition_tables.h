@@ -9,8 +9,10 @@
 // That is the analytic per-widget evaluation up to the table's interpolation, at the cost of a
 // few table reads instead of a loop over the widgets. The GPU (shaders/tf/group_tables.glsl)
 // reads the same float entries.
-#include <glm/vec4.hpp>
+#include <functional>
 #include <vector>
+
+#include <glm/vec4.hpp>
 
 #include "tf/condition_program.h"
 #include "tf/transfer_function.h"
@@ -37,6 +39,11 @@ struct ConditionTables {
   glm::dvec2 conditionedSpan() const;
 };
 
+// The same sums for any grouping of the widgets: widget w goes to group groupOf(w) in
+// [0, groups). Over [lo, hi], n >= 2 entries per row.
+ConditionTables bakeWidgetGroups(const TransferFunction& tf,
+                                 const std::function<int(const Widget&)>& groupOf, int groups,
+                                 double lo, double hi, int n);
 // Over [lo, hi] (the function's table domain), n >= 2 entries per row.
 ConditionTables bakeConditionTables(const TransferFunction& tf, const ConditionProgram& program,
                                     double lo, double hi, int n);

@@ -2,3 +2,5 @@
 target_link_libraries(easel_data PRIVATE ${VTK_LIBRARIES} VTK::DICOM PkgConfig::OIIO)
 include(${CMAKE_CURRENT_SOURCE_DIR}/readers.cmake)   # volume + mesh files, images
 include(${CMAKE_CURRENT_SOURCE_DIR}/dicom.cmake)     # DICOM series
+# volume files out (NIfTI)
+target_sources(easel_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/write_volume.cpp)

@@ -13,6 +13,7 @@
 #include "data/error.h"
 #include "data/io/file_checks.h"
 #include "data/io/nifti_geometry.h"
+#include "data/io/nifti_header_fields.h"
 #include "data/io/volume_formats.h"
 #include "data/io/vtk_image_convert.h"
 #include "data/io/vtk_messages.h"
@@ -25,6 +26,8 @@ namespace {
 
 constexpr int kNiftiRgb24 = 128;
 constexpr int kNiftiRgba32 = 2304;
+
+}  // namespace
 
 NiftiOrientationFields orientationOf(vtkNIFTIImageHeader* h) {
   NiftiOrientationFields f;
@@ -42,8 +45,6 @@ NiftiOrientationFields orientationOf(vtkNIFTIImageHeader* h) {
   h->GetSRowZ(f.srow[2]);
   return f;
 }
-
-}  // namespace
 
 Volume readNifti(const fs::path& path) {
   const std::uintmax_t fileSize = requireReadableFile(path, "NIfTI file");

@@ -117,6 +117,7 @@ std::string sceneDifference(const Scene& a, const Scene& b) {
     d(p + "visible", x.visible, y.visible);
     d(p + "weight", x.weight, y.weight);
     if (!x.phantom.empty()) d(p + "phantom options", x.phantomOptions, y.phantomOptions);
+    d(p + "vessel_shift", x.vesselShift, y.vesselShift);
   }
   d("meshes.size", a.meshes.size(), b.meshes.size());
   for (std::size_t i = 0; i < a.meshes.size() && i < b.meshes.size(); ++i) {

@@ -19,6 +19,7 @@
 #include "data/json/json_locator.h"
 #include "data/phantom/phantom_options.h"
 #include "data/scene/reconstruction.h"
+#include "data/scene/vessel_settings.h"
 
 namespace easel {
 
@@ -99,6 +100,7 @@ struct VolumeEntry {
   PhantomOptions phantomOptions;        // phantoms only (dims, spacing, seed, noise...)
   bool visible = true;                  // hidden volumes are not loaded or drawn
   double weight = 1.0;                  // fused scenes: scales the volume's sample opacity, [0, 1]
+  VesselShiftSettings vesselShift;      // "vessel_shift": local shifts of its vessel widget
   std::string where;
   std::string transferFunctionWhere;    // of the "transfer_function" value, for resolver errors
 };

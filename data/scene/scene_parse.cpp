@@ -76,6 +76,9 @@ class Reader : private JsonFields {
   Camera camera(const Json& j, const std::string& pointer) const;
   RenderSettings render(const Json& j, const std::string& pointer) const;
   BoundaryAwareSettings boundaryAware(const Json& j, const std::string& pointer) const;
+  VesselShiftSettings vesselShift(const Json& j, const std::string& pointer) const;
+  VesselTuning vesselTuning(const Json& j, const std::string& pointer) const;
+  VesselnessOptions vesselness(const Json& j, const std::string& pointer) const;
   void checkPreset(const std::string& name, const std::string& pointer, const Scene* scene) const;
 
   const std::vector<std::string>& presets_;
@@ -99,7 +102,7 @@ glm::dmat4 Reader::transform(const Json& j, const std::string& pointer) const {
 VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
   checkKeys(j, pointer,
             {"file", "phantom", "series", "transform", "transfer_function", "visible", "weight",
-             "dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma"});
+             "dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma", "vessel_shift"});
   VolumeEntry v;
   v.where = where(pointer);
   const Json* file = member(j, "file");
@@ -148,6 +151,8 @@ VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
   if (const Json* t = member(j, "transform")) v.transform = transform(*t, at(pointer, "transform"));
   if (const Json* b = member(j, "visible")) v.visible = boolean(*b, at(pointer, "visible"));
   if (const Json* w = member(j, "weight")) v.weight = number(*w, at(pointer, "weight"), {0.0, 1.0});
+  if (const Json* s = member(j, "vessel_shift"))
+    v.vesselShift = vesselShift(*s, at(pointer, "vessel_shift"));
   if (const Json* t = member(j, "transfer_function")) {
     v.transferFunction = string(*t, at(pointer, "transfer_function"));
     v.transferFunctionWhere = where(at(pointer, "transfer_function"));
@@ -289,6 +294,76 @@ BoundaryAwareSettings Reader::boundaryAware(const Json& j, const std::string& po
   }
   if (const std::string p = b.problem(); !p.empty()) fail(pointer, p);
   return b;
+}
+
+VesselShiftSettings Reader::vesselShift(const Json& j, const std::string& pointer) const {
+  expectObject(j, pointer);
+  checkKeys(j, pointer,
+            {"widget", "strength", "colour_by_shift", "colour_range", "field", "cache", "tuning"});
+  VesselShiftSettings v;
+  v.enabled = true;
+  const Json* w = member(j, "widget");
+  if (!w) fail(pointer, "needs 'widget': the label of the vessel widget to shift");
+  v.widget = string(*w, at(pointer, "widget"));
+  if (const Json* s = member(j, "strength"))
+    v.strength = number(*s, at(pointer, "strength"), {0.0, 1.0});
+  if (const Json* c = member(j, "colour_by_shift"))
+    v.colourByShift = boolean(*c, at(pointer, "colour_by_shift"));
+  if (const Json* c = member(j, "colour_range"))
+    v.colourRange = number(*c, at(pointer, "colour_range"), {0.0, 1e5, true});
+  if (const Json* f = member(j, "field")) v.field = path(*f, at(pointer, "field"));
+  if (const Json* c = member(j, "cache")) v.cache = boolean(*c, at(pointer, "cache"));
+  if (const Json* t = member(j, "tuning")) v.tuning = vesselTuning(*t, at(pointer, "tuning"));
+  if (const std::string p = v.problem(); !p.empty()) fail(pointer, p);
+  return v;
+}
+
+VesselTuning Reader::vesselTuning(const Json& j, const std::string& pointer) const {
+  expectObject(j, pointer);
+  checkKeys(j, pointer, {"range", "step", "coarse_step", "max_diameter", "downsample", "extend",
+                         "smooth", "weight_quantile", "vesselness"});
+  VesselTuning t;
+  if (const Json* r = member(j, "range")) {
+    const auto v = numbers(*r, at(pointer, "range"), 2, {-1e5, 1e5});
+    t.shiftMin = v[0], t.shiftMax = v[1];
+  }
+  if (const Json* s = member(j, "step")) t.step = number(*s, at(pointer, "step"), {0.0, 1e5, true});
+  if (const Json* s = member(j, "coarse_step"))
+    t.coarseStep = number(*s, at(pointer, "coarse_step"), {0.0, 1e5});
+  if (const Json* s = member(j, "max_diameter"))
+    t.maxDiameter = number(*s, at(pointer, "max_diameter"), {0.0, 200.0, true});
+  if (const Json* s = member(j, "downsample"))
+    t.downsample = int(integer(*s, at(pointer, "downsample"), 1, 8));
+  if (const Json* s = member(j, "extend")) t.extend = number(*s, at(pointer, "extend"), {0.0, 100.0});
+  if (const Json* s = member(j, "smooth")) t.smooth = number(*s, at(pointer, "smooth"), {0.0, 100.0});
+  if (const Json* s = member(j, "weight_quantile"))
+    t.weightQuantile = number(*s, at(pointer, "weight_quantile"), {0.0, 1.0, true});
+  if (const Json* s = member(j, "vesselness")) t.weight = vesselness(*s, at(pointer, "vesselness"));
+  if (const std::string p = t.problem(); !p.empty()) fail(pointer, p);
+  return t;
+}
+
+VesselnessOptions Reader::vesselness(const Json& j, const std::string& pointer) const {
+  expectObject(j, pointer);
+  checkKeys(j, pointer, {"measure", "polarity", "sigma1", "scales", "alpha1", "alpha2", "gamma",
+                         "alpha"});
+  VesselnessOptions o;
+  if (const Json* m = member(j, "measure"))
+    o.measure = named(*m, at(pointer, "measure"), "vesselness measure", vesselnessMeasureFromName,
+                      {"sato-itk", "sato-gamma"});
+  if (const Json* m = member(j, "polarity"))
+    o.polarity = named(*m, at(pointer, "polarity"), "vessel polarity", vesselPolarityFromName,
+                       {"bright", "dark"});
+  if (const Json* s = member(j, "sigma1"))
+    o.sigma1 = number(*s, at(pointer, "sigma1"), {0.0, 100.0, true});
+  if (const Json* s = member(j, "scales")) o.scales = int(integer(*s, at(pointer, "scales"), 1, 16));
+  const NumberRange positive{0.0, 1e6, true};
+  if (const Json* s = member(j, "alpha1")) o.alpha1 = number(*s, at(pointer, "alpha1"), positive);
+  if (const Json* s = member(j, "alpha2")) o.alpha2 = number(*s, at(pointer, "alpha2"), positive);
+  if (const Json* s = member(j, "gamma")) o.gamma = number(*s, at(pointer, "gamma"), positive);
+  if (const Json* s = member(j, "alpha")) o.alpha = number(*s, at(pointer, "alpha"), positive);
+  if (const std::string p = o.problem(); !p.empty()) fail(pointer, p);
+  return o;
 }
 
 // With `scene`, a name the scene defines is fine too (volume references).

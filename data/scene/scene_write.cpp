@@ -50,6 +50,36 @@ std::string relativePath(const std::string& file, const fs::path& baseDir, bool 
   return rel.empty() ? file : rel.string();
 }
 
+Json vesselShiftJson(const VesselShiftSettings& v, const fs::path& baseDir, bool absolutize) {
+  const VesselTuning& t = v.tuning;
+  const VesselnessOptions& w = t.weight;
+  Json e;
+  e["widget"] = v.widget;
+  e["strength"] = v.strength;
+  e["colour_by_shift"] = v.colourByShift;
+  e["colour_range"] = v.colourRange;
+  if (!v.field.empty()) e["field"] = relativePath(v.field, baseDir, absolutize);
+  e["cache"] = v.cache;
+  e["tuning"] = {{"range", Json::array({t.shiftMin, t.shiftMax})},
+                 {"step", t.step},
+                 {"coarse_step", t.coarseStep},
+                 {"max_diameter", t.maxDiameter},
+                 {"downsample", t.downsample},
+                 {"extend", t.extend},
+                 {"smooth", t.smooth},
+                 {"weight_quantile", t.weightQuantile},
+                 {"vesselness",
+                  {{"measure", vesselnessMeasureName(w.measure)},
+                   {"polarity", vesselPolarityName(w.polarity)},
+                   {"sigma1", w.sigma1},
+                   {"scales", w.scales},
+                   {"alpha1", w.alpha1},
+                   {"alpha2", w.alpha2},
+                   {"gamma", w.gamma},
+                   {"alpha", w.alpha}}}};
+  return e;
+}
+
 Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   Json j;
   j["version"] = s.version;
@@ -74,6 +104,7 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
     if (!v.transferFunction.empty()) e["transfer_function"] = v.transferFunction;
     if (!v.visible) e["visible"] = false;
     if (v.weight != 1.0) e["weight"] = v.weight;
+    if (v.vesselShift.enabled) e["vessel_shift"] = vesselShiftJson(v.vesselShift, baseDir, absolutize);
     volumes.push_back(e);
   }
   j["volumes"] = volumes;

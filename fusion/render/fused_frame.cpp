@@ -38,6 +38,10 @@ FusedFrame prepareFusedFrame(const Scene& scene) {
   for (std::size_t i = 0; i < scene.volumes.size(); ++i) {
     const VolumeEntry& e = scene.volumes[i];
     if (!e.visible) continue;
+    if (e.vesselShift.enabled)  // refused before loading anything, never silently left out
+      throw Error((e.where.empty() ? scene.path : e.where) +
+                  ": vessel shifts are drawn by the single-volume renderer; a fused scene "
+                  "cannot apply them yet (remove \"vessel_shift\" or render the volume alone)");
     f.volumes.push_back(std::make_unique<Volume>(loadSceneVolume(e)));
     FusedVolume fv;
     fv.volume = f.volumes.back().get();

@@ -135,6 +135,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   tf_.prepare(job, key, conditions.tables, p);
   conditions_.prepare(job, key, conditions, p);
   boundary_.prepare(job, key, p);  // after the conditions: both use the NMD grid fields
+  shift_.prepare(job, key, p);
   p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
   const double dt = job.worldStep();
   p.march = glm::vec4(float(dt), float(job.stepInUnits()), float(s.earlyTermination),
@@ -153,6 +154,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   tf_.bind(key);
   conditions_.bind(key);
   boundary_.bind(key);
+  shift_.bind(key);
   if (key.emptySpaceSkipping) glBindTextureUnit(2, vu.occupancy.id());
   output_.bind(s.width, s.height);
   const double dispatchMs = output_.dispatch();

@@ -14,6 +14,7 @@
 #include "renderer/gl/objects.h"
 #include "renderer/raycast/boundary_upload.h"
 #include "renderer/raycast/condition_upload.h"
+#include "renderer/raycast/shift_upload.h"
 #include "renderer/raycast/frame_output.h"
 #include "renderer/raycast/shader_key.h"
 #include "renderer/raycast/skip_grid.h"
@@ -65,6 +66,7 @@ class GpuRaycaster {
   TfUpload tf_;
   ConditionUpload conditions_;
   BoundaryUpload boundary_;
+  ShiftUpload shift_;
   FrameOutput output_{"raycast"};
   gl::Buffer params_;
 };

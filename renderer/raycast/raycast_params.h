@@ -28,8 +28,10 @@ struct alignas(16) RaycastParams {
   glm::vec4 conditionSpan;
   glm::vec4 boundaryKernel;
   glm::vec4 boundaryBands;
+  glm::mat4 shiftMap;
+  glm::vec4 shiftParams;
 };
-// 2 mat4 + 15 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
-static_assert(sizeof(RaycastParams) == 2 * 64 + 20 * 16, "std140 layout of RaycastParams");
+// 3 mat4 + 16 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
+static_assert(sizeof(RaycastParams) == 3 * 64 + 21 * 16, "std140 layout of RaycastParams");
 
 }  // namespace easel

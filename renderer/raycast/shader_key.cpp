@@ -32,6 +32,10 @@ std::map<std::string, std::string> ShaderKey::defines() const {
       if (wideTent) d["BA_WIDE_TENT"] = "1";
       if (wideFootprint4) d["BA_FOOTPRINT_4"] = "1";
       break;
+    case TfSource::ShiftTables:
+      d["TF_SHIFT_TABLES"] = "1";
+      if (shiftColour) d["SHIFT_COLOUR"] = "1";
+      break;
   }
   if (additive) d["TF_COMBINE_ADDITIVE"] = "1";
   if (conditionRules > 0) {
@@ -63,6 +67,7 @@ std::string ShaderKey::name() const {
   if (tfSource == TfSource::FeatureTables)
     n += "-boundary" + std::to_string(boundaryFeatures) + (wideTent ? "-tent" : "") +
          (wideFootprint4 ? "-wide4" : "");
+  if (tfSource == TfSource::ShiftTables) n += shiftColour ? "-shifted-colour" : "-shifted";
   if (additive) n += "-additive";
   if (conditionRules > 0)
     n += "-rules" + std::to_string(conditionRules) + "-nmd" + std::to_string(nmdChannels) + "-" +
@@ -102,6 +107,9 @@ ShaderKey shaderKeyFor(const RenderJob& job) {
     k.boundaryFeatures = job.boundary->features.count();
     k.wideTent = s.boundaryAware.wideKernel == WideKernel::Tent;
     k.wideFootprint4 = s.boundaryAware.footprint == 4;
+  } else if (job.shifted()) {
+    k.tfSource = TfSource::ShiftTables;
+    k.shiftColour = job.vesselShift.colourByShift;
   } else if (job.groupTables()) {
     k.tfSource = TfSource::GroupTables;
   } else if (job.analyticEvaluation()) {

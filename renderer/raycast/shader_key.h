@@ -16,7 +16,8 @@ struct RenderJob;
 // Where a sample's colour and opacity come from.
 // GroupTables: a conditioned 1D function through per-group tables (tf/condition_tables.h).
 // FeatureTables: boundary-aware reconstruction, per feature (classify/boundary_features.h).
-enum class TfSource { Table1D, Table2D, Analytic, GroupTables, FeatureTables };
+// ShiftTables: a vessel widget shifted locally (tf/vessel_shift_tables.h).
+enum class TfSource { Table1D, Table2D, Analytic, GroupTables, FeatureTables, ShiftTables };
 
 struct ShaderKey {
   Kernel kernel = Kernel::Trilinear;
@@ -37,6 +38,7 @@ struct ShaderKey {
   int boundaryFeatures = 0;
   bool wideTent = false;  // the wide kernel is the tent (else the Gaussian)
   bool wideFootprint4 = false;  // over 4^3 voxels (else the 3^3 nearest)
+  bool shiftColour = false;     // shift tables: the vessel widget coloured by the local shift
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
@@ -44,7 +46,7 @@ struct ShaderKey {
     return std::tie(kernel, shading, emptySpaceSkipping, opacityPerSample, tfSource,
                     classification, tfUsesGradient, additive, widgetShapes, conditionRules,
                     nmdChannels, deEmphasis, conditionProduct, boundaryFeatures, wideTent,
-                    wideFootprint4);
+                    wideFootprint4, shiftColour);
   }
 };
 

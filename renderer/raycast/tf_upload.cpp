@@ -170,6 +170,12 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key,
       uploadGroupTables(groupTables);
       setX(groupTables.lo, groupTables.hi, groupTables.n);
       break;
+    case TfSource::ShiftTables: {
+      const ShiftTables t = job.shiftTables();
+      uploadGroupTables(t.groups);
+      setX(t.groups.lo, t.groups.hi, t.groups.n);
+      break;
+    }
     case TfSource::FeatureTables: {  // renderer/raycast/boundary_upload.h uploads them
       const BoundaryFeatures& f = job.boundary->features;
       setX(f.lo, f.hi, f.n);
@@ -181,7 +187,8 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key,
       break;
     }
   }
-  if (key.tfSource != TfSource::GroupTables) groups_ = gl::Texture(), groupContents_.clear();
+  if (key.tfSource != TfSource::GroupTables && key.tfSource != TfSource::ShiftTables)
+    groups_ = gl::Texture(), groupContents_.clear();
   if (key.tfSource != TfSource::Table1D || key.classification == Classification::PreIntegrated)
     table1D_ = gl::Texture(), table1DContents_.clear();
   if (key.tfSource != TfSource::Table2D) table2D_ = gl::Texture();
@@ -209,7 +216,8 @@ void TfUpload::bind(const ShaderKey& key) const {
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, widgets_.id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, points_.id());
       break;
-    case TfSource::GroupTables: glBindTextureUnit(5, groups_.id()); break;
+    case TfSource::GroupTables:
+    case TfSource::ShiftTables: glBindTextureUnit(5, groups_.id()); break;
     case TfSource::FeatureTables: break;  // renderer/raycast/boundary_upload.h binds them
   }
   if (key.classification == Classification::PreIntegrated) glBindTextureUnit(6, pre_.id());

@@ -12,6 +12,7 @@
 #include <glm/matrix.hpp>
 
 #include "data/error.h"
+#include "classify/vessel_shift.h"
 #include "tf/condition_program.h"
 #include "tf/opacity_correction.h"
 #include "tf/preintegration.h"
@@ -36,6 +37,8 @@ struct Prepared {
   ConditionProgram conditions;  // empty when the function has none
   ConditionTables groups;       // conditioned functions evaluated through tables
   std::optional<BoundaryAwareReference> boundary;  // boundary-aware reconstruction
+  std::optional<ShiftTables> shift;  // vessel shifts
+  glm::dmat4 volumeToField{1.0};     // vessel shifts: volume index -> field index
   glm::dmat4 worldToIndex;
   glm::dmat3 gradientToWorld;  // inverse transpose of the linear part: index gradient -> world
   double dt;
@@ -62,8 +65,12 @@ Prepared prepare(const RenderJob& job) {
   p.perSample = job.correctsPerSample();
   if (job.boundaryAware())
     p.boundary.emplace(*job.volume, *job.boundary, job.settings.boundaryAware);
+  if (job.shifted()) {
+    p.shift = job.shiftTables();
+    p.volumeToField = job.vesselShift.volumeToField(*job.volume);
+  }
   if (p.table2D) p.lut2D = job.classificationTable2D();
-  else if (!p.analytic && !job.groupTables()) p.lut = job.classificationTable();
+  else if (!p.analytic && !job.groupTables() && !p.shift) p.lut = job.classificationTable();
   if (s.classification == Classification::PreIntegrated) {
     p.perSample = false;
     p.segments = job.preIntegrationTable();
@@ -77,9 +84,18 @@ glm::dvec4 classify(const RenderJob& job, const Prepared& prep, double value, do
   return prep.lut.sample(value);
 }
 
-// Post-classification at index position p: spatial conditions read the NMD there.
+// Post-classification at index position p: spatial conditions read the NMD there, vessel
+// shifts their field.
 glm::dvec4 classifyAt(const RenderJob& job, const Prepared& prep, const glm::dvec3& p,
                       double value, double y) {
+  if (prep.shift) {
+    const VesselShiftJob& vs = job.vesselShift;
+    const double shift =
+        vs.strength * sampleTrilinear(*vs.field, glm::dvec3(prep.volumeToField * glm::dvec4(p, 1.0)));
+    const glm::dvec3 colour = shiftColour(shift, vs.colourRange);
+    return prep.shift->sample(value, value + shift, job.tf.combineRule(),
+                              vs.colourByShift ? &colour : nullptr);
+  }
   if (!prep.conditions.empty()) {
     double nmd[kMaxConditionMaterials], factors[kMaxConditionRules];
     job.nmd->sample(p, nmd);

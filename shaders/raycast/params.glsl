@@ -23,4 +23,6 @@ layout(std140, binding = 0) uniform RaycastParams {
   vec4 conditionSpan;     // values outside [x, y] give the conditioned widgets no opacity
   vec4 boundaryKernel;    // boundary-aware: 1 / (2 sigma^2) (voxels), solid support band lo, hi
   vec4 boundaryBands;     // boundary-aware: validity band lo, hi
+  mat4 shiftMap;          // vessel shifts: volume index -> the field's texture coordinates
+  vec4 shiftParams;       // vessel shifts: strength k, 1 / colour range (HU)
 } P;

@@ -10,6 +10,7 @@
 //   SHADING, EMPTY_SPACE_SKIPPING, OPACITY_PER_SAMPLE
 //   SPATIAL_CONDITIONS, CONDITION_RULES, NMD_CHANNELS, DEEMPHASIS_*   (group tables or analytic)
 //   BOUNDARY_AWARE, BA_FEATURES, BA_WIDE_TENT   boundary-aware reconstruction (feature tables)
+//   TF_SHIFT_TABLES, SHIFT_COLOUR    a vessel widget shifted locally (shift tables)
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "raycast/params.glsl"
@@ -31,6 +32,8 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "tf/table2d.glsl"
 #elif defined(TF_ANALYTIC)
 #include "tf/widgets.glsl"
+#elif defined(TF_SHIFT_TABLES)
+#include "tf/shift_tables.glsl"
 #elif defined(BOUNDARY_AWARE)
 // classify/boundary_aware.glsl, below: it shades each feature
 #else
@@ -146,6 +149,9 @@ void main() {
 #else
 #ifdef SPATIAL_CONDITIONS
       prepareConditions(p, value);
+#endif
+#ifdef TF_SHIFT_TABLES
+      prepareShift(p);
 #endif
       vec4 c = classify(value, y);
 #endif

@@ -486,5 +486,107 @@ TEST(CliBoundaryAware, BadOptionsAndCombinationsAreClearErrors) {
   EXPECT_NE(r.output.find("single-volume only"), std::string::npos) << r.output;
 }
 
+// Local vessel shifts: the two commands, the render options, the cache, and their errors. The
+// cache goes to the test's scratch folder, never the user's.
+struct CliVessels : ::testing::Test {
+  void SetUp() override {
+    std::filesystem::remove_all(scratch("vessel-cache"));
+    ::setenv("EASEL_CACHE_DIR", scratch("vessel-cache").c_str(), 1);
+  }
+  void TearDown() override { ::unsetenv("EASEL_CACHE_DIR"); }
+  // A small vessel tree with the narrow widget and a vessel_shift block.
+  static std::string scene() {
+    const std::string tf = (test::sourceRoot() / "scenes/tf/vessels-narrow.json").string();
+    return writeFile("vessels-shift.json", R"({"version": 1, "volumes": [{"phantom": "vessels",
+      "dims": [48, 48, 48], "spacing": [1.5, 1.5, 1.5], "transfer_function": "narrow",
+      "vessel_shift": {"widget": "contrast", "tuning": {"max_diameter": 12}}}],
+      "transfer_functions": {"narrow": {"file": ")" + tf + R"("}}, "output": "x.png"})");
+  }
+};
+
+TEST_F(CliVessels, VesselnessWritesAVolume) {
+  const auto out = scratch("vesselness.nii.gz");
+  std::filesystem::remove(out);
+  CliRun r = easel("vesselness phantom:vessels --scales 2 --sigma1 1 -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("vesselness (sato-itk, bright, sigma 1.00 mm x 2 scales) of 128x128x128"),
+            std::string::npos) << r.output;
+  const Volume v = loadVolume(out);
+  EXPECT_EQ(v.dims(), (std::array<int, 3>{128, 128, 128}));
+  EXPECT_EQ(v.type(), VoxelType::F32);
+  EXPECT_GT(v.valueRange().max, 0.0);  // the vessels respond
+  EXPECT_GE(v.valueRange().min, 0.0);  // Sato's measure is never negative
+  // Never over its input.
+  r = easel("vesselness " + out.string() + " -o " + out.string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("own input"), std::string::npos) << r.output;
+  r = easel("vesselness phantom:vessels --measure frangi -o " + out.string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--measure 'frangi' is not sato-itk or sato-gamma"), std::string::npos)
+      << r.output;
+}
+
+TEST_F(CliVessels, TuneCacheAndRenderWithTheField) {
+  const auto field = scratch("shift.nii.gz");
+  std::filesystem::remove(field);
+  CliRun r = easel("tune-vessels " + scene() + " --explain -o " + field.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("miss (missing), tuned now"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tuning: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("vessel shifts: searching"), std::string::npos) << r.output;  // progress
+  const Volume shift = loadVolume(field);
+  EXPECT_EQ(shift.dims(), (std::array<int, 3>{24, 24, 24}));  // the search's coarse lattice
+  EXPECT_GT(shift.valueRange().max, 50.0);
+  // The second run reads the cache.
+  r = easel("render " + scene() + " --size 32x32 --explain -o " + scratch("shifted.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(": hit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("-shifted"), std::string::npos) << r.output;
+  // A field given on the command line, at half strength and coloured.
+  r = easel("render " + scene() + " --size 32x32 --explain --vessel-strength 0.5 --colour-by-shift "
+            "--shift-field " + field.string() + " -o " + scratch("coloured.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("-shifted-colour"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("field read from " + field.string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("strength 0.50"), std::string::npos) << r.output;
+  // Strength 0: the plain function's variant.
+  r = easel("render " + scene() + " --size 32x32 --explain --vessel-strength 0 -o " +
+            scratch("plain.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("-shifted"), std::string::npos) << r.output;
+}
+
+TEST_F(CliVessels, BadOptionsAndCombinationsAreClearErrors) {
+  const std::string out = " --size 32x32 -o " + scratch("vessels-bad.png").string();
+  CliRun r = easel("render phantom:vessels --vessel-strength 0.5" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("need a vessel widget: give --vessel-widget LABEL"), std::string::npos)
+      << r.output;
+  r = easel("render phantom:vessels --vessel-widget blood" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("no drawn widget labelled 'blood' to shift"), std::string::npos)
+      << r.output;
+  r = easel("render " + scene() + " --vessel-strength 1.5" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("strength 1.5 must lie in [0, 1]"), std::string::npos) << r.output;
+  r = easel("render " + scene() + " --shift-field /nonexistent/shift.nii.gz" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("/nonexistent/shift.nii.gz"), std::string::npos) << r.output;
+  r = easel("render " + scene() + " --classification pre" + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("classification \"post\""), std::string::npos) << r.output;
+  r = easel("tune-vessels phantom:vessels -o " + scratch("none.nii.gz").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("nothing to tune"), std::string::npos) << r.output;
+  // A fused scene is refused before anything is loaded, not drawn without its shifts.
+  const std::string fused = writeFile("fused-shift.json", R"({"version": 1, "volumes": [
+      {"phantom": "vessels", "vessel_shift": {"widget": "contrast"}},
+      {"phantom": "torso"}], "output": "x.png"})");
+  r = easel("render " + fused + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("vessel shifts are drawn by the single-volume renderer"),
+            std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace easel

@@ -49,3 +49,24 @@ easel_warnings(easel_bench_boundary)
 add_test(NAME bench_smoke_boundary COMMAND easel_bench_boundary --smoke)
 set_tests_properties(bench_smoke_boundary PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+# Sato vesselness, 3 and 5 scales, 1 thread and all, beside scikit-image's sato in the same run
+# (tests/peers/skimage_sato.py) on the CTA crop and a 256^3 volume (GL-free).
+add_executable(easel_bench_vesselness vesselness_bench.cpp)
+target_link_libraries(easel_bench_vesselness PRIVATE easel_classify easel_data easel_test_support
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_vesselness)
+add_test(NAME bench_smoke_vesselness
+  COMMAND easel_bench_vesselness --smoke --work-dir ${CMAKE_BINARY_DIR}/bench-smoke/vesselness)
+set_tests_properties(bench_smoke_vesselness PROPERTIES LABELS "bench-smoke" TIMEOUT 300)
+
+# Vessel-shift tuning: exhaustive and coarse-to-fine searches at downsample 1-3 on the vessel
+# phantom and the CTA crop (time per stage, field difference from the full search), and the
+# frame cost of the shift lookup against the plain function (GPU and CPU reference).
+add_executable(easel_bench_vessel_shift vessel_shift_bench.cpp)
+target_link_libraries(easel_bench_vessel_shift PRIVATE easel_renderer easel_classify easel_data
+  easel_tf easel_test_support CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_vessel_shift)
+add_test(NAME bench_smoke_vessel_shift COMMAND easel_bench_vessel_shift --smoke)
+set_tests_properties(bench_smoke_vessel_shift PROPERTIES LABELS "bench-smoke" TIMEOUT 300
+  ENVIRONMENT "LP_NUM_THREADS=2")

@@ -37,15 +37,12 @@
 #include "tests/classify/conditions_test_util.h"
 #include "tests/support/data_root.h"
 #include "tf/spatial_rules.h"
+#include "tests/bench/bench_timing.h"
 
 namespace easel::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 TransferFunction benchTf() {
   return TransferFunction(
@@ -134,18 +131,6 @@ PeerResult runPeer(const std::vector<float>& p, const NmdGrid& grid,
     r.maxDifference = std::max(r.maxDifference, std::abs(ours[i] - theirs[i]));
   fs::remove(raw);
   return r;
-}
-
-template <class F>
-double medianMs(int frames, const F& f) {
-  std::vector<double> t;
-  for (int i = 0; i < std::max(1, frames); ++i) {
-    const auto t0 = Clock::now();
-    f();
-    t.push_back(msSince(t0));
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
 }
 
 void benchNmd(const BenchOptions& o) {

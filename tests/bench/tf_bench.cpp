@@ -28,14 +28,11 @@
 #include "tests/bench/bench_main.h"
 #include "tf/preintegration.h"
 #include "tf/presets.h"
+#include "tests/bench/bench_timing.h"
 
 namespace easel::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 // Sharp features a table must resolve: a 10 HU box (a contrast rim) and a narrow Gaussian.
 TransferFunction sharpTf() {
   Widget soft;

@@ -24,3 +24,9 @@ easel_add_test(NAME easel_io_data_tests
   LABELS data)
 
 add_dependencies(easel_io_tests easel_io_data_tests)
+
+# writeVolume(): NIfTI round trips through loadVolume, the header as written, atomic replacement.
+easel_add_test(NAME easel_write_volume_tests
+  SOURCES io_test_util.cpp write_volume_test.cpp
+  LIBS ${VTK_LIBRARIES} ZLIB::ZLIB
+  LABELS unit)

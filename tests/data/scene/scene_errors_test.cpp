@@ -198,6 +198,32 @@ std::vector<BadScene> cases() {
       {"UnknownBoundaryKey",
        withSection("render", "{\n    \"boundary_aware\": {\"sigmaa\": 1}\n  }"),
        "/render/boundary_aware/sigmaa", "sigmaa", "did you mean 'sigma'?"},
+      // vessel shifts
+      {"VesselShiftWithoutWidget", withVolume("{" + phantom + ",\n     \"vessel_shift\": {}}"),
+       "/volumes/0/vessel_shift", "vessel_shift", "needs 'widget'"},
+      {"VesselStrengthAboveOne",
+       withVolume("{" + phantom +
+                  ",\n     \"vessel_shift\": {\"widget\": \"contrast\", \"strength\": 2}}"),
+       "/volumes/0/vessel_shift/strength", "strength", "must be in [0, 1], got 2"},
+      {"VesselRangeWithoutZero",
+       withVolume("{" + phantom +
+                  ",\n     \"vessel_shift\": {\"widget\": \"c\", \"tuning\": {\"range\": [10, 300]}}}"),
+       "/volumes/0/vessel_shift/tuning", "range", "must be finite, contain 0"},
+      {"VesselMeasureTypo",
+       withVolume("{" + phantom +
+                  ",\n     \"vessel_shift\": {\"widget\": \"c\", \"tuning\": "
+                  "{\"vesselness\": {\"measure\": \"sato\"}}}}"),
+       "/volumes/0/vessel_shift/tuning/vesselness/measure", "measure",
+       "unknown vesselness measure 'sato'"},
+      {"VesselTuningTypo",
+       withVolume("{" + phantom +
+                  ",\n     \"vessel_shift\": {\"widget\": \"c\", \"tuning\": {\"stpe\": 5}}}"),
+       "/volumes/0/vessel_shift/tuning/stpe", "stpe", "did you mean 'step'?"},
+      {"VesselCoarseStepBelowStep",
+       withVolume("{" + phantom +
+                  ",\n     \"vessel_shift\": {\"widget\": \"c\", \"tuning\": "
+                  "{\"step\": 20, \"coarse_step\": 10}}}"),
+       "/volumes/0/vessel_shift/tuning", "coarse_step", "must be 0 or at least the step 20"},
       // camera
       {"UpParallelToView",
        withSection(

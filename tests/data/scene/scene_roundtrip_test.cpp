@@ -18,7 +18,15 @@ const std::string kScene = R"({
     {"file": "dicom/dir", "series": "1.2.840.113619.2.55.3"},
     {"phantom": "torso", "dims": [17, 1, 3], "spacing": [0.3, 0.7, 2.5], "seed": 18446744073709551615,
      "noise_hu": 0.1, "contrast": true},
-    {"phantom": "vessels", "seed": 0},
+    {"phantom": "vessels", "seed": 0,
+     "vessel_shift": {"widget": "contrast", "strength": 0.25, "colour_by_shift": true,
+                      "colour_range": 150, "field": "fields/shift.nii.gz", "cache": false,
+                      "tuning": {"range": [-100, 300], "step": 5, "coarse_step": 25,
+                                 "max_diameter": 14, "downsample": 3, "extend": 2.5,
+                                 "smooth": 0, "weight_quantile": 0.95,
+                                 "vesselness": {"measure": "sato-gamma", "polarity": "dark",
+                                                "sigma1": 0.7, "scales": 4, "alpha1": 0.4,
+                                                "alpha2": 1.5, "gamma": 0.5, "alpha": 0.3}}}},
     {"phantom": "partial-volume", "psf_sigma": 0}
   ],
   "meshes": [{"file": "/abs/tube.vtp", "color": [0.1, 0.2, 0.3, 0.4],
@@ -53,6 +61,19 @@ TEST(SceneRoundTrip, WriteThenParseGivesTheSameScene) {
   EXPECT_EQ(b.render.reconstruction, Reconstruction::BoundaryAware);
   EXPECT_EQ(b.render.boundaryAware.wideKernel, WideKernel::Tent);
   EXPECT_EQ(b.render.boundaryAware.validityHigh, 0.45);
+  const VesselShiftSettings& v = b.volumes[3].vesselShift;
+  EXPECT_TRUE(v.enabled);
+  EXPECT_EQ(v.widget, "contrast");
+  EXPECT_EQ(v.strength, 0.25);
+  EXPECT_EQ(v.field, "/work/scenes/fields/shift.nii.gz");
+  EXPECT_NE(json.find("\"fields/shift.nii.gz\""), std::string::npos) << json;
+  EXPECT_FALSE(v.cache);
+  EXPECT_EQ(v.tuning.downsample, 3);
+  EXPECT_EQ(v.tuning.smooth, 0.0);
+  EXPECT_EQ(v.tuning.weight.measure, VesselnessMeasure::SatoGamma);
+  EXPECT_EQ(v.tuning.weight.polarity, VesselPolarity::Dark);
+  EXPECT_EQ(v.tuning.weight.scales, 4);
+  EXPECT_FALSE(b.volumes[0].vesselShift.enabled);  // no block: none written back
 }
 
 TEST(SceneRoundTrip, PerspectiveCameraAndDefaults) {

@@ -1,0 +1,114 @@
+#include "classify/lattice_filters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "data/error.h"
+
+namespace easel {
+
+ScalarGrid crop(const ScalarGrid& in, std::array<int, 3> lo, std::array<int, 3> hi) {
+  ScalarGrid out =
+      makeGrid({hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1},
+               in.voxelToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3(lo[0], lo[1], lo[2])));
+  for (int k = 0; k < out.dims[2]; ++k)
+    for (int j = 0; j < out.dims[1]; ++j)
+      for (int i = 0; i < out.dims[0]; ++i)
+        out.at(i, j, k) = in.at(lo[0] + i, lo[1] + j, lo[2] + k);
+  return out;
+}
+
+ScalarGrid blockMaximum(const ScalarGrid& in, int f) {
+  ScalarGrid out = coarseLattice(in.dims, in.voxelToWorld, f);
+  for (int k = 0; k < in.dims[2]; ++k)
+    for (int j = 0; j < in.dims[1]; ++j)
+      for (int i = 0; i < in.dims[0]; ++i) {
+        float& m = out.at(i / f, j / f, k / f);
+        m = std::max(m, in.at(i, j, k));
+      }
+  return out;
+}
+
+ScalarGrid coarseLattice(std::array<int, 3> dims, const glm::dmat4& voxelToWorld, int f) {
+  if (f < 1) throw Error("downsampling factor " + std::to_string(f) + " must be at least 1");
+  std::array<int, 3> d;
+  for (int a = 0; a < 3; ++a) d[a] = (dims[a] + f - 1) / f;
+  // Coarse voxel c covers fine voxels [c f, c f + f - 1]: its centre is at c f + (f - 1) / 2.
+  const glm::dmat4 m = voxelToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3(0.5 * (f - 1))) *
+                       glm::scale(glm::dmat4(1.0), glm::dvec3(f));
+  return makeGrid(d, m);
+}
+
+ScalarGrid downsampleGrid(const ScalarGrid& in, int f) {
+  if (f == 1) return in;
+  ScalarGrid out = coarseLattice(in.dims, in.voxelToWorld, f);
+  const std::array<int, 3> d = out.dims;
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) {
+        double sum = 0.0;
+        int count = 0;
+        for (int z = k * f; z < std::min(in.dims[2], k * f + f); ++z)
+          for (int y = j * f; y < std::min(in.dims[1], j * f + f); ++y)
+            for (int x = i * f; x < std::min(in.dims[0], i * f + f); ++x, ++count)
+              sum += in.at(x, y, z);
+        out.at(i, j, k) = float(sum / count);
+      }
+  return out;
+}
+
+namespace {
+// The extremum (`better`: max or min) over the cube of half-width radiusMm, separably.
+template <class Better>
+ScalarGrid cubeFilter(const ScalarGrid& in, double radiusMm, Better better) {
+  ScalarGrid out = in;
+  const glm::dvec3 sp = in.spacing();
+  for (int a = 0; a < 3; ++a) {
+    const int r = int(std::floor(radiusMm / sp[a] + 1e-9));
+    if (r <= 0) continue;
+    const ScalarGrid src = out;
+    for (int k = 0; k < in.dims[2]; ++k)
+      for (int j = 0; j < in.dims[1]; ++j)
+        for (int i = 0; i < in.dims[0]; ++i) {
+          const std::array<int, 3> c{i, j, k};
+          float m = src.at(i, j, k);
+          for (int o = std::max(0, c[a] - r); o <= std::min(in.dims[a] - 1, c[a] + r); ++o) {
+            std::array<int, 3> q = c;
+            q[a] = o;
+            m = better(m, src.at(q[0], q[1], q[2]));
+          }
+          out.at(i, j, k) = m;
+        }
+  }
+  return out;
+}
+}  // namespace
+
+ScalarGrid maxFilter(const ScalarGrid& in, double radiusMm) {
+  return cubeFilter(in, radiusMm, [](float a, float b) { return std::max(a, b); });
+}
+
+ScalarGrid minFilter(const ScalarGrid& in, double radiusMm) {
+  return cubeFilter(in, radiusMm, [](float a, float b) { return std::min(a, b); });
+}
+
+double sampleTrilinear(const ScalarGrid& g, const glm::dvec3& p) {
+  double f[3];
+  int i0[3], i1[3];
+  for (int a = 0; a < 3; ++a) {
+    const double c = std::clamp(p[a], 0.0, double(g.dims[a] - 1));
+    i0[a] = std::min(int(std::floor(c)), g.dims[a] - 1);
+    i1[a] = std::min(i0[a] + 1, g.dims[a] - 1);
+    f[a] = c - i0[a];
+  }
+  double v = 0.0;
+  for (int n = 0; n < 8; ++n) {
+    const int x = n & 1 ? i1[0] : i0[0], y = n & 2 ? i1[1] : i0[1], z = n & 4 ? i1[2] : i0[2];
+    v += g.at(x, y, z) * (n & 1 ? f[0] : 1 - f[0]) * (n & 2 ? f[1] : 1 - f[1]) *
+         (n & 4 ? f[2] : 1 - f[2]);
+  }
+  return v;
+}
+
+}  // namespace easel
