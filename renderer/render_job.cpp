@@ -24,13 +24,17 @@ glm::dmat4 VesselShiftJob::volumeToField(const Volume& v) const {
 }
 
 glm::dvec2 VesselShiftJob::range() const {
-  glm::dvec2 r(0.0);
-  if (!field) return r;
-  for (float s : field->v) {
-    r.x = std::min(r.x, strength * double(s));
-    r.y = std::max(r.y, strength * double(s));
+  if (!field) return glm::dvec2(0.0);
+  if (rangeField_ != field) {
+    fieldRange_ = glm::dvec2(0.0);
+    for (float s : field->v) {
+      fieldRange_.x = std::min(fieldRange_.x, double(s));
+      fieldRange_.y = std::max(fieldRange_.y, double(s));
+    }
+    rangeField_ = field;
   }
-  return r;
+  // Strength is in [0, 1]: scaling keeps the order of the extremes.
+  return strength * fieldRange_;
 }
 
 ShiftTables RenderJob::shiftTables() const {

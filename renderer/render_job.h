@@ -47,6 +47,12 @@ struct VesselShiftJob {
   // The field's index at the volume's index p: inverse(field->voxelToWorld) * voxelToWorld.
   glm::dmat4 volumeToField(const Volume& volume) const;
   glm::dvec2 range() const;  // of strength * s over the field, including 0
+
+ private:
+  // range() is asked once per brick by empty-space skipping: the field's extremes are found
+  // once per field.
+  mutable std::shared_ptr<const ScalarGrid> rangeField_;
+  mutable glm::dvec2 fieldRange_{0.0};
 };
 
 struct RenderJob {

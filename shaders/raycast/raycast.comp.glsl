@@ -3,8 +3,8 @@
 // renderer/render_job.h and docs/architecture.md; renderer/reference implements it in double.
 // Specialised by the ShaderKey's defines (renderer/raycast/shader_key.h):
 //   KERNEL_*                         reconstruction
-//   TF_TABLE_1D | TF_TABLE_2D | TF_ANALYTIC | TF_GROUP_TABLES, WIDGET_*, TF_COMBINE_ADDITIVE
-//                                    evaluation
+//   TF_TABLE_1D | TF_TABLE_2D | TF_ANALYTIC | TF_GROUP_TABLES | TF_SHIFT_TABLES,
+//   WIDGET_*, TF_COMBINE_ADDITIVE    evaluation
 //   TF_USES_GRADIENT                 2D functions over (value, gradient magnitude)
 //   CLASSIFY_PRE | CLASSIFY_PREINTEGRATED   (default: post-classification)
 //   SHADING, EMPTY_SPACE_SKIPPING, OPACITY_PER_SAMPLE
