@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "data/error.h"
@@ -21,6 +22,9 @@ ScalarGrid crop(const ScalarGrid& in, std::array<int, 3> lo, std::array<int, 3> 
 
 ScalarGrid blockMaximum(const ScalarGrid& in, int f) {
   ScalarGrid out = coarseLattice(in.dims, in.voxelToWorld, f);
+  // From -inf, not the lattice's zeros: a block of negative values (air, or negated data for
+  // dark vessels) has a negative maximum.
+  std::fill(out.v.begin(), out.v.end(), -std::numeric_limits<float>::infinity());
   for (int k = 0; k < in.dims[2]; ++k)
     for (int j = 0; j < in.dims[1]; ++j)
       for (int i = 0; i < in.dims[0]; ++i) {

@@ -43,6 +43,15 @@ TEST(VesselShiftLattice, DownsampleAveragesBlocksAndMovesCentres) {
   EXPECT_EQ(test::errorMessageOf([&] { downsampleGrid(g, 0); }), "downsampling factor 0 must be at least 1");
 }
 
+TEST(VesselShiftLattice, BlockMaximumOfNegativeValues) {
+  ScalarGrid g = makeGrid({4, 2, 2}, glm::dmat4(1.0));
+  for (std::size_t n = 0; n < g.count(); ++n) g.v[n] = -100.0f - float(n);
+  const ScalarGrid m = blockMaximum(g, 2);
+  ASSERT_EQ(m.dims, (std::array<int, 3>{2, 1, 1}));
+  EXPECT_EQ(m.at(0, 0, 0), -100.0f);  // voxel 0, the largest of its block
+  EXPECT_EQ(m.at(1, 0, 0), -102.0f);
+}
+
 TEST(VesselShiftLattice, MaxFilterAndTrilinearSampling) {
   ScalarGrid g = makeGrid({9, 9, 9}, glm::dmat4(1.0));
   g.at(4, 4, 4) = 1.0f;
