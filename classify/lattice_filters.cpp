@@ -2,23 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 #include "data/error.h"
 
 namespace easel {
-
-ScalarGrid crop(const ScalarGrid& in, std::array<int, 3> lo, std::array<int, 3> hi) {
-  ScalarGrid out =
-      makeGrid({hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1},
-               in.voxelToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3(lo[0], lo[1], lo[2])));
-  for (int k = 0; k < out.dims[2]; ++k)
-    for (int j = 0; j < out.dims[1]; ++j)
-      for (int i = 0; i < out.dims[0]; ++i)
-        out.at(i, j, k) = in.at(lo[0] + i, lo[1] + j, lo[2] + k);
-  return out;
-}
 
 ScalarGrid blockMaximum(const ScalarGrid& in, int f) {
   ScalarGrid out = coarseLattice(in.dims, in.voxelToWorld, f);

@@ -1,6 +1,6 @@
 #pragma once
 // Filters over a ScalarGrid's lattice that the vessel-shift tuning needs beside the Gaussian ones
-// of classify/hessian.h: block averages and maxima onto a coarser lattice, crops, cube extrema,
+// of classify/hessian.h: block averages and maxima onto a coarser lattice, cube extrema,
 // and the trilinear read the renderers make of a shift field.
 #include <array>
 #include <glm/mat4x4.hpp>
@@ -23,7 +23,5 @@ ScalarGrid minFilter(const ScalarGrid& in, double radiusMm);
 double sampleTrilinear(const ScalarGrid& grid, const glm::dvec3& p);
 // The largest value of each block of f^3 voxels, on coarseLattice(dims, voxelToWorld, f).
 ScalarGrid blockMaximum(const ScalarGrid& in, int f);
-// The sub-grid [lo, hi] (inclusive) of `in`, on the same lattice shifted to start at lo.
-ScalarGrid crop(const ScalarGrid& in, std::array<int, 3> lo, std::array<int, 3> hi);
 
 }  // namespace easel

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <vector>
 
 #include "classify/parallel_for.h"
@@ -17,17 +18,33 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// The widget's shape at value + t for every voxel, block-averaged onto the coarse lattice.
-ScalarGrid mapThroughWidget(const ScalarGrid& values, const Widget& w, double t, int f,
+// The widget's shape at value + t, block-averaged onto the coarse voxels [lo, hi] (inclusive) of
+// `lattice` (coarseLattice of the values, factor f): the grid the filter sees, made without a
+// full-resolution copy, and only over the box a fine candidate is evaluated on.
+ScalarGrid mapThroughWidget(const ScalarGrid& values, const ScalarGrid& lattice, const Widget& w,
+                            double t, int f, std::array<int, 3> lo, std::array<int, 3> hi,
                             int threads) {
-  ScalarGrid mapped = makeGrid(values.dims, values.voxelToWorld);
-  parallelFor(values.dims[2], threads, [&](int k) {
-    const std::size_t row = std::size_t(values.dims[0]) * std::size_t(values.dims[1]);
-    const std::size_t base = std::size_t(k) * row;
-    for (std::size_t n = base; n < base + row; ++n)
-      mapped.v[n] = float(w.shapeAt(double(values.v[n]) + t));
+  ScalarGrid out = makeGrid(
+      {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1},
+      lattice.voxelToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3(lo[0], lo[1], lo[2])));
+  const std::array<int, 3>& d = values.dims;
+  parallelFor(out.dims[2], threads, [&](int kk) {
+    const int k = lo[2] + kk;
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        // As downsampleGrid averages: float shapes summed in double over the block's voxels.
+        double sum = 0.0;
+        int count = 0;
+        const int x0 = i * f, x1 = std::min(d[0], x0 + f);
+        for (int z = k * f; z < std::min(d[2], k * f + f); ++z)
+          for (int y = j * f; y < std::min(d[1], j * f + f); ++y) {
+            const float* row = values.v.data() + values.index(0, y, z);
+            for (int x = x0; x < x1; ++x, ++count) sum += float(w.shapeAt(double(row[x]) + t));
+          }
+        out.at(i - lo[0], j - lo[1], kk) = float(sum / count);
+      }
   });
-  return f == 1 ? mapped : downsampleGrid(mapped, f);
+  return out;
 }
 
 std::vector<double> candidates(double lo, double hi, double step) {
@@ -55,11 +72,7 @@ template <class Accept>
 void offer(Search& s, const ScalarGrid& values, const ScalarGrid& brightest, const Widget& w,
            double t, int f, double sigma, double backgroundRadius, const VesselnessOptions& options,
            std::array<int, 3> lo, std::array<int, 3> hi, const Accept& accept) {
-  const ScalarGrid all = mapThroughWidget(values, w, t, f, options.threads);
-  const std::array<int, 3>& d = all.dims;
-  const bool whole =
-      lo == std::array<int, 3>{0, 0, 0} && hi == std::array<int, 3>{d[0] - 1, d[1] - 1, d[2] - 1};
-  const ScalarGrid mapped = whole ? all : crop(all, lo, hi);
+  const ScalarGrid mapped = mapThroughWidget(values, s.response, w, t, f, lo, hi, options.threads);
   const ScalarGrid r = vesselnessAtScale(mapped, sigma, options);
   // The darkest mapped value around each voxel: where even that shows, t has made the vessel's
   // surroundings visible. Second derivatives ignore a uniform background, so without this the
@@ -81,11 +94,6 @@ void offer(Search& s, const ScalarGrid& values, const ScalarGrid& brightest, con
           s.winner.v[n] = float(t);
         }
       }
-}
-
-// gaussianSmooth for sigma > 0; sigma 0 (a setting turned off) leaves the grid as it is.
-ScalarGrid smoothed(const ScalarGrid& g, double sigmaMm, int threads) {
-  return sigmaMm > 0.0 ? gaussianSmooth(g, sigmaMm, threads) : g;
 }
 
 double quantileOfPositive(const ScalarGrid& g, double q) {
@@ -221,8 +229,8 @@ VesselShiftField tuneVesselShifts(const Volume& volume, const Widget& w, const V
     confidence.v[n] *= v.v[n] * v.v[n];
     weighted.v[n] = confidence.v[n] * s.winner.v[n];
   }
-  const ScalarGrid num = smoothed(weighted, tuning.extend, threads);
-  const ScalarGrid den = smoothed(confidence, tuning.extend, threads);
+  const ScalarGrid num = gaussianSmooth(weighted, tuning.extend, threads);
+  const ScalarGrid den = gaussianSmooth(confidence, tuning.extend, threads);
   float denTop = 0.0f;
   for (float d : den.v) denTop = std::max(denTop, d);
   ScalarGrid field = makeGrid(num.dims, num.voxelToWorld);
@@ -231,7 +239,7 @@ VesselShiftField tuneVesselShifts(const Volume& volume, const Widget& w, const V
     const float extended = den.v[n] > 1e-6f * denTop ? num.v[n] / den.v[n] : 0.0f;
     field.v[n] = extended * out.weight.v[n];
   }
-  out.shift = smoothed(field, tuning.smooth, threads);
+  out.shift = gaussianSmooth(field, tuning.smooth, threads);
   st.minShift = st.maxShift = 0.0;
   for (float x : out.shift.v) {
     st.minShift = std::min(st.minShift, double(x));
