@@ -1,15 +1,12 @@
 #include "classify/vessel_metrics.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 #include <limits>
-#include <mutex>
 #include <numbers>
 #include <sstream>
 
@@ -39,26 +36,6 @@ void requireThreshold(double threshold, const char* what) {
 }
 
 double ratio(double num, double den) { return den > 0.0 ? num / den : kNaN; }
-
-// parallelFor with the first exception of any thread passed on (an escaping exception would
-// otherwise end the process); the remaining work is skipped once one is caught.
-template <class F>
-void parallelForPassingErrors(int n, int threads, const F& body) {
-  std::mutex mutex;
-  std::exception_ptr first;
-  std::atomic<bool> failed{false};
-  parallelFor(n, threads, [&](int i) {
-    if (failed.load(std::memory_order_relaxed)) return;
-    try {
-      body(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!first) first = std::current_exception();
-      failed = true;
-    }
-  });
-  if (first) std::rethrow_exception(first);
-}
 
 // Two unit vectors completing the unit tangent t to an orthonormal frame.
 void perpendicularBasis(glm::dvec3 t, glm::dvec3* u, glm::dvec3* v) {
@@ -179,7 +156,7 @@ std::vector<BranchMetrics> measureBranches(const std::vector<CentrelineBranch>& 
     throw Error("vessel metrics: too many centreline points (" + std::to_string(jobs.size()) + ")");
 
   std::vector<PointResult> results(jobs.size());
-  parallelForPassingErrors(int(jobs.size()), o.threads, [&](int j) {
+  parallelFor(int(jobs.size()), o.threads, [&](int j) {
     const CentrelineBranch& b = branches[jobs[std::size_t(j)].branch];
     const std::size_t p = jobs[std::size_t(j)].point;
     PointResult& r = results[std::size_t(j)];
@@ -338,7 +315,7 @@ MaskMetrics measureMask(const Volume& grid, const Volume& mask, const OpacityAt&
                           std::abs(glm::dot(glm::normalize(L[0]), glm::normalize(L[2]))) < 1e-9 &&
                           std::abs(glm::dot(glm::normalize(L[1]), glm::normalize(L[2]))) < 1e-9;
   std::vector<std::vector<std::pair<int, int>>> sources(static_cast<std::size_t>(d[2]));
-  parallelForPassingErrors(d[2], options.threads, [&](int k) {
+  parallelFor(d[2], options.threads, [&](int k) {
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i) {
         if (!in[index(i, j, k)]) continue;
@@ -356,7 +333,7 @@ MaskMetrics measureMask(const Volume& grid, const Volume& mask, const OpacityAt&
   // Each output slice is written by one thread only.
   std::vector<std::uint8_t> near(mask.voxelCount(), 0);
   if (options.margin > 0.0) {
-    parallelForPassingErrors(d[2], options.threads, [&](int k) {
+    parallelFor(d[2], options.threads, [&](int k) {
       for (int c = -reach[2]; c <= reach[2]; ++c) {
         const int ks = k - c;
         if (ks < 0 || ks >= d[2]) continue;
@@ -374,7 +351,7 @@ MaskMetrics measureMask(const Volume& grid, const Volume& mask, const OpacityAt&
 
   std::vector<std::size_t> inMask(std::size_t(d[2]), 0), visibleIn(std::size_t(d[2]), 0),
       visibleNear(std::size_t(d[2]), 0);
-  parallelForPassingErrors(d[2], options.threads, [&](int k) {
+  parallelFor(d[2], options.threads, [&](int k) {
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i) {
         const std::size_t n = index(i, j, k);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "classify/parallel_for.h"
 #include "data/error.h"
 #include "renderer/reference/reconstruct.h"
 #include "renderer/reference/sample_shading.h"
@@ -71,10 +72,11 @@ double integratedOpacity(const RenderJob& job, const std::string& label,
                          double area, int threads) {
   const FeatureOpacity opacity(job, label);
   const glm::dmat4 worldToIndex = glm::inverse(job.volume->voxelToWorld);
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  constexpr std::size_t kChunk = 4096;
+  threads = resolvedThreads(
+      threads, int(std::min<std::size_t>((worldPoints.size() + kChunk - 1) / kChunk, 1u << 30)));
   std::vector<double> sums(std::size_t(threads), 0.0);
   std::atomic<std::size_t> next{0};
-  constexpr std::size_t kChunk = 4096;
   auto worker = [&](int t) {
     for (std::size_t first = next.fetch_add(kChunk); first < worldPoints.size();
          first = next.fetch_add(kChunk))

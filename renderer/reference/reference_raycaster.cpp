@@ -12,6 +12,7 @@
 #include <glm/matrix.hpp>
 
 #include "data/error.h"
+#include "classify/parallel_for.h"
 #include "classify/vessel_shift.h"
 #include "tf/condition_program.h"
 #include "tf/opacity_correction.h"
@@ -271,7 +272,7 @@ Image renderRays(const Camera& camera, const RenderSettings& settings,
     }
     samples += local;
   };
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  threads = resolvedThreads(threads, h);
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
   worker();
