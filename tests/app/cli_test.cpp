@@ -489,15 +489,23 @@ TEST(CliBoundaryAware, BadOptionsAndCombinationsAreClearErrors) {
 // Local vessel shifts: the two commands, the render options, the cache, and their errors. The
 // cache goes to the test's scratch folder, never the user's.
 struct CliVessels : ::testing::Test {
+  // One folder per test: CTest runs the tests of this suite in parallel processes, and one
+  // test's SetUp must not empty the cache another is reading.
   void SetUp() override {
-    std::filesystem::remove_all(scratch("vessel-cache"));
-    ::setenv("EASEL_CACHE_DIR", scratch("vessel-cache").c_str(), 1);
+    const auto dir = scratch(std::string("vessel-cache-") +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir);
+    ::setenv("EASEL_CACHE_DIR", dir.c_str(), 1);
   }
   void TearDown() override { ::unsetenv("EASEL_CACHE_DIR"); }
   // A small vessel tree with the narrow widget and a vessel_shift block.
   static std::string scene() {
     const std::string tf = (test::sourceRoot() / "scenes/tf/vessels-narrow.json").string();
-    return writeFile("vessels-shift.json", R"({"version": 1, "volumes": [{"phantom": "vessels",
+    // Per test too: a scene rewritten while another test's easel reads it could read empty.
+    const std::string name = std::string("vessels-shift-") +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                             ".json";
+    return writeFile(name, R"({"version": 1, "volumes": [{"phantom": "vessels",
       "dims": [48, 48, 48], "spacing": [1.5, 1.5, 1.5], "transfer_function": "narrow",
       "vessel_shift": {"widget": "contrast", "tuning": {"max_diameter": 12}}}],
       "transfer_functions": {"narrow": {"file": ")" + tf + R"("}}, "output": "x.png"})");
