@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "data/error.h"
+#include "data/trilinear.h"
 
 namespace easel {
 
@@ -87,21 +88,7 @@ ScalarGrid minFilter(const ScalarGrid& in, double radiusMm) {
 }
 
 double sampleTrilinear(const ScalarGrid& g, const glm::dvec3& p) {
-  double f[3];
-  int i0[3], i1[3];
-  for (int a = 0; a < 3; ++a) {
-    const double c = std::clamp(p[a], 0.0, double(g.dims[a] - 1));
-    i0[a] = std::min(int(std::floor(c)), g.dims[a] - 1);
-    i1[a] = std::min(i0[a] + 1, g.dims[a] - 1);
-    f[a] = c - i0[a];
-  }
-  double v = 0.0;
-  for (int n = 0; n < 8; ++n) {
-    const int x = n & 1 ? i1[0] : i0[0], y = n & 2 ? i1[1] : i0[1], z = n & 4 ? i1[2] : i0[2];
-    v += g.at(x, y, z) * (n & 1 ? f[0] : 1 - f[0]) * (n & 2 ? f[1] : 1 - f[1]) *
-         (n & 4 ? f[2] : 1 - f[2]);
-  }
-  return v;
+  return trilinearClamped(g.dims, p, [&](int i, int j, int k) { return g.at(i, j, k); });
 }
 
 }  // namespace easel

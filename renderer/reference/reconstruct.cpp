@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "data/trilinear.h"
+
 namespace easel {
 
 double sampleNearest(const Volume& v, const glm::dvec3& p) {
@@ -10,26 +12,9 @@ double sampleNearest(const Volume& v, const glm::dvec3& p) {
                           int(std::floor(p.z + 0.5)));
 }
 
-// Taps clamp to the edge, exactly as a GL sampler with CLAMP_TO_EDGE: beyond the outermost voxel
-// centre both taps of an axis are the same voxel, so the value is held. All 8 taps are summed even
-// at zero weight, so that a non-finite neighbour makes the sample non-finite as on the GPU.
+// data/trilinear.h: clamp-to-edge as the GPU samples, all 8 taps summed.
 double sampleTrilinear(const Volume& v, const glm::dvec3& p) {
-  // Clamped to the outer voxel centres first, as GL's CLAMP_TO_EDGE clamps the coordinate: in
-  // the outer half voxel the taps are then voxels 0 and 1 with weights 1 and 0, so a non-finite
-  // voxel 1 touches the sample on both renderers (the value is the same for finite data).
-  const auto& d = v.dims();
-  const glm::dvec3 q = glm::clamp(p, glm::dvec3(0.0), glm::dvec3(d[0] - 1, d[1] - 1, d[2] - 1));
-  const glm::dvec3 b = glm::floor(q);
-  const glm::dvec3 f = q - b;
-  const int i = int(b.x), j = int(b.y), k = int(b.z);
-  double acc = 0.0;
-  for (int dz = 0; dz < 2; ++dz)
-    for (int dy = 0; dy < 2; ++dy)
-      for (int dx = 0; dx < 2; ++dx) {
-        const double w = (dx ? f.x : 1.0 - f.x) * (dy ? f.y : 1.0 - f.y) * (dz ? f.z : 1.0 - f.z);
-        acc += w * v.valueClamped(i + dx, j + dy, k + dz);
-      }
-  return acc;
+  return trilinearClamped(v.dims(), p, [&](int i, int j, int k) { return v.value(i, j, k); });
 }
 
 void bsplineWeights(double f, double w[4]) {
