@@ -1,7 +1,5 @@
 #include "classify/vessel_shift_cache.h"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -10,6 +8,7 @@
 #include <vector>
 
 #include "data/error.h"
+#include "data/file_replace.h"
 
 namespace easel {
 
@@ -132,22 +131,14 @@ void writeShiftCache(const fs::path& file, std::uint64_t key, const ScalarGrid& 
     for (int r = 0; r < 4; ++r) h.voxelToWorld[c * 4 + r] = g.voxelToWorld[c][r];
   h.count = g.v.size();
   h.checksum = checksumOf(g.v);
-  const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid());
-  {
+  ec = replaceFile(file, "", [&](const fs::path& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(&h), sizeof h);
     out.write(reinterpret_cast<const char*>(g.v.data()),
               std::streamsize(g.v.size() * sizeof(float)));
-    if (!out.flush()) {
-      fs::remove(tmp, ec);
-      throw InputError(file.string(), "cannot write the shift cache");
-    }
-  }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(file.string(), "cannot replace the shift cache: " + ec.message());
-  }
+    if (!out.flush()) throw InputError(file.string(), "cannot write the shift cache");
+  });
+  if (ec) throw InputError(file.string(), "cannot replace the shift cache: " + ec.message());
 }
 
 ScalarGrid cachedVesselShifts(const Volume& volume, const Widget& w, const VesselTuning& tuning,

@@ -4,6 +4,7 @@ add_library(easel_data
   volume.cpp
   camera.cpp
   image.cpp
+  file_replace.cpp
   volume_report.cpp
   histogram.cpp
   histogram_cache.cpp

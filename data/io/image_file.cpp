@@ -1,15 +1,13 @@
 // writeImage()/readImage(): 8-bit files through OpenImageIO. Writes go to a temporary file in
 // the target's directory and are renamed into place, so a crash never leaves a half PNG.
-#include <atomic>
 #include <cstdint>
 #include <system_error>
 #include <vector>
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
 
 #include "data/error.h"
+#include "data/file_replace.h"
 #include "data/io/file_checks.h"
 #include "data/io/load_volume.h"
 
@@ -30,25 +28,17 @@ void writeImage(const Image& image, const fs::path& path) {
   // The plugin is chosen by the final name; the data goes to a unique name beside it.
   auto out = OIIO::ImageOutput::create(name);
   if (!out) throw Error("cannot write " + name + ": no image writer for this extension: " + OIIO::geterror());
-  static std::atomic<unsigned> counter{0};
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1);  // colour is not premultiplied
-  const bool ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) &&
-                  out->close();
-  if (!ok) {
-    const std::string why = out->geterror();
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw Error("cannot write " + name + ": " + why);
-  }
-  out.reset();
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error("cannot write " + name + ": moving the temporary file into place failed: " + ec.message());
-  }
+  const std::error_code ec = replaceFile(path, "", [&](const fs::path& tmp) {
+    const bool ok = out->open(tmp.string(), spec) &&
+                    out->write_image(OIIO::TypeDesc::UINT8, bytes.data()) && out->close();
+    if (!ok) throw Error("cannot write " + name + ": " + out->geterror());
+    out.reset();
+  });
+  if (ec)
+    throw Error("cannot write " + name + ": moving the temporary file into place failed: " +
+                ec.message());
 }
 
 Image readImage(const fs::path& path) {

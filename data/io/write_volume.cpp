@@ -1,4 +1,5 @@
-// writeVolume(): NIfTI-1 through vtkNIFTIImageWriter, written beside the target and renamed.
+// writeVolume(): NIfTI-1 through vtkNIFTIImageWriter, written beside the target and renamed
+// (data/file_replace.h).
 //
 // vtkNIFTIImageWriter takes the frame as matrices in VTK's index frame: sform and qform with
 // unit columns (it multiplies them by the image spacing) and the image origin folded into the
@@ -7,7 +8,6 @@
 // and the file ends up in the Volume's own order with a proper qform rotation.
 #include "data/io/write_volume.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -18,7 +18,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -29,6 +28,7 @@
 #include <system_error>
 
 #include "data/error.h"
+#include "data/file_replace.h"
 #include "data/io/file_checks.h"
 #include "data/io/vtk_image_convert.h"
 #include "data/io/vtk_messages.h"
@@ -103,7 +103,7 @@ void refuseOwnSource(const Volume& v, const fs::path& path) {
                 inQuotes(v.source) + "; write to another path");
 }
 
-fs::path requireWritableDirectory(const fs::path& path) {
+void requireWritableDirectory(const fs::path& path) {
   fs::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
@@ -114,26 +114,6 @@ fs::path requireWritableDirectory(const fs::path& path) {
     refuse(path,
            "the directory " + inQuotes(dir) + " is not writable (" + std::strerror(errno) + ")");
   if (fs::is_directory(fs::status(path, ec))) refuse(path, "the target is a directory");
-  return dir;
-}
-
-// Beside the target (one file system, so the rename is atomic) and ending in the target's
-// extension, which is how vtkNIFTIImageWriter decides whether to compress.
-fs::path temporaryPath(const fs::path& dir, const fs::path& path, const std::string& ext) {
-  static std::atomic<unsigned> counter{0};
-  std::string base = path.filename().string();
-  base.resize(base.size() - ext.size());
-  return dir / ("." + base + ".tmp-" + std::to_string(::getpid()) + "-" +
-                std::to_string(counter++) + ext);
-}
-
-// Without this a crash soon after the rename could leave the new name pointing at data that
-// never reached the disk.
-void flushToDisk(const fs::path& file) {
-  const int fd = ::open(file.c_str(), O_RDONLY);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
 }
 
 vtkSmartPointer<vtkMatrix4x4> toVtk(const glm::dmat4& m) {
@@ -237,25 +217,17 @@ void writeVolume(const Volume& v, const fs::path& path) {
     refuse(path, "unknown volume file extension '" + ext + "'; supported: " + kSupported);
   requireWritableVolume(v, path);
   refuseOwnSource(v, path);
-  const fs::path dir = requireWritableDirectory(path);
-
-  const fs::path temp = temporaryPath(dir, path, ext);
-  try {
+  requireWritableDirectory(path);
+  // Ending in the target's extension, which is how vtkNIFTIImageWriter decides whether to
+  // compress.
+  fs::path written;
+  const std::error_code ec = replaceFile(path, ext, [&](const fs::path& temp) {
+    written = temp;
     writeNifti(v, path, temp);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw;
-  }
-  flushToDisk(temp);
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    refuse(path,
-           "moving the temporary file " + inQuotes(temp) + " into place failed: " + ec.message());
-  }
+  });
+  if (ec)
+    refuse(path, "moving the temporary file " + inQuotes(written) +
+                     " into place failed: " + ec.message());
 }
 
 }  // namespace easel

@@ -1,14 +1,12 @@
 #include "data/json/json_file_write.h"
 
-#include <atomic>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "data/error.h"
+#include "data/file_replace.h"
 
 namespace easel {
 
@@ -37,31 +35,16 @@ void replaceJsonFile(const std::filesystem::path& path, const std::string& kind,
                      const std::function<std::string()>& makeContent) {
   checkReplaceable(path, kind);
   const std::string content = makeContent();
-  // Beside the target, so that the rename stays within one file system and is atomic.
-  static std::atomic<unsigned> counter{0};
-  fs::path temp = path;
-  temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  {
+  const std::error_code ec = replaceFile(path, "", [&](const fs::path& temp) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out)
       throw InputError(path.string(), "cannot write " + kind + " (temporary file " + temp.string() +
                                           " cannot be created)");
     out << content;
     out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw InputError(path.string(), "cannot write " + kind + " (write failed; disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw InputError(path.string(), "cannot replace " + kind + " file: " + ec.message());
-  }
+    if (!out) throw InputError(path.string(), "cannot write " + kind + " (write failed; disk full?)");
+  });
+  if (ec) throw InputError(path.string(), "cannot replace " + kind + " file: " + ec.message());
 }
 
 
