@@ -3,7 +3,10 @@
 // repeated runs (robust to the odd slow run on a shared machine).
 #include <algorithm>
 #include <chrono>
+#include <utility>
 #include <vector>
+
+#include "data/statistics.h"
 
 namespace easel::bench {
 
@@ -22,8 +25,7 @@ double medianMs(int frames, const F& f) {
     f();
     t.push_back(msSince(t0));
   }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  return median(std::move(t));
 }
 
 }  // namespace easel::bench

@@ -42,6 +42,7 @@
 #include "tests/classify/vessel_test_util.h"
 #include "tests/support/data_root.h"
 #include "tf/vessel_shift_tables.h"
+#include "data/statistics.h"
 #include "tests/bench/bench_timing.h"
 
 namespace easel::bench {
@@ -51,11 +52,6 @@ namespace fs = std::filesystem;
 
 constexpr double kCompareAboveHU = 10.0;
 constexpr const char* kCtaFile = "cta-aorta-chest-totalseg/aorta_crop/ct_cropped.nii.gz";
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 // The PSF and noise make the phantom's partial volume and noise what a CT's are; the smoothing
 // is the test's, so the figures here and its accuracy figures describe the same volume.
