@@ -25,7 +25,7 @@ Json histogramJson(const Histogram& h, HistogramScale scale) {
 
 std::string infoJson(const Volume& v, const std::vector<DicomSeriesInfo>& series,
                      const Histogram& global, const std::optional<InfoRegion>& region,
-                     HistogramScale scale) {
+                     const std::optional<JointHistogram>& joint, HistogramScale scale) {
   const auto& d = v.dims();
   const ValueRange sr = v.storedRange(), pr = v.valueRange();
   const Bounds b = v.worldBounds();
@@ -50,6 +50,34 @@ std::string infoJson(const Volume& v, const std::vector<DicomSeriesInfo>& series
       {"warnings", v.warnings},
       {"histogram", histogramJson(global, scale)},
   };
+  if (v.components() > 1) {
+    Json channels = Json::array();
+    for (int c = 0; c < v.components(); ++c) {
+      const ValueRange r = v.channelRange(c);
+      channels.push_back({{"name", v.channelName(c)},
+                          {"rescale", {{"slope", v.slopeOf(c)}, {"intercept", v.interceptOf(c)}}},
+                          {"valueRange", Json::array({r.min, r.max})}});
+    }
+    j["channels"] = channels;
+  }
+  if (joint) {
+    auto axis = [](const HistogramBins& b, int channel, const std::string& name) {
+      Json edges = Json::array();
+      for (int i = 0; i <= b.count; ++i) edges.push_back(b.lo + i * b.width);
+      return Json{{"channel", channel}, {"name", name}, {"bins", b.count}, {"edges", edges}};
+    };
+    // counts[iy][ix]: rows along y.
+    Json rows = Json::array();
+    for (int iy = 0; iy < joint->y.count; ++iy) {
+      Json row = Json::array();
+      for (int ix = 0; ix < joint->x.count; ++ix) row.push_back(joint->at(ix, iy));
+      rows.push_back(row);
+    }
+    j["jointHistogram"] = {{"x", axis(joint->x, joint->channelX, joint->nameX)},
+                           {"y", axis(joint->y, joint->channelY, joint->nameY)},
+                           {"counts", rows},
+                           {"nonFinite", joint->nonFinite}};
+  }
   if (series.size() > 1) {
     Json list = Json::array();
     for (const auto& e : series)

@@ -6,6 +6,7 @@
 
 #include "data/histogram.h"
 #include "data/io/dicom_series.h"
+#include "data/joint_histogram.h"
 #include "data/volume.h"
 #include "data/volume_histograms.h"
 
@@ -19,6 +20,6 @@ struct InfoRegion {
 // One JSON document (pretty-printed, newline-terminated).
 std::string infoJson(const Volume& v, const std::vector<DicomSeriesInfo>& series,
                      const Histogram& global, const std::optional<InfoRegion>& region,
-                     HistogramScale scale);
+                     const std::optional<JointHistogram>& joint, HistogramScale scale);
 
 }  // namespace easel::app

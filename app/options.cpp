@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <regex>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +44,12 @@ void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o) {
   cmd.add_option("--tf", o.tfFile,
                  "Transfer-function file for every volume (Easel JSON, ParaView colour map, "
                  "Slicer .vp)");
+  cmd.add_option("--tf-channels", o.tfChannels,
+                 "Channels the transfer function reads, by name or index: one for a 1D "
+                 "function, two (\"80 kV,140 kV\") for a function over two channels");
+  cmd.add_flag("--dual-energy", o.dualEnergy,
+               "The input is a DICOM folder holding a dual-energy pair (two series of one "
+               "study at two kV): open it as one two-channel volume");
   cmd.add_option("--backend", o.backend,
                  "GL backend: auto, egl-device, egl-surfaceless, osmesa, glfw "
                  "(default: $EASEL_GL_BACKEND or auto)");
@@ -130,6 +137,34 @@ void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
     if (!(*o.earlyTermination > 0.0 && *o.earlyTermination <= 1.0))
       throw Error("--early-termination must be in (0, 1]");
     s.earlyTermination = *o.earlyTermination;
+  }
+}
+
+void applyChannelOptions(const CommonRenderOptions& o, Scene& scene) {
+  std::vector<std::string> channels;
+  if (!o.tfChannels.empty()) {
+    std::string rest = o.tfChannels;
+    for (std::size_t comma; (comma = rest.find(',')) != std::string::npos;) {
+      channels.push_back(rest.substr(0, comma));
+      rest = rest.substr(comma + 1);
+    }
+    channels.push_back(rest);
+    for (const std::string& c : channels)
+      if (c.empty() || channels.size() > 2)
+        throw Error("--tf-channels '" + o.tfChannels +
+                    "': expected one or two channel names or indices, separated by a comma");
+  }
+  for (VolumeEntry& v : scene.volumes) {
+    if (o.dualEnergy) {
+      if (v.file.empty() || !v.channels.empty())
+        throw Error("--dual-energy opens a DICOM folder holding a dual-energy pair; '" +
+                    (v.where.empty() ? scene.path : v.where) + "' is not given as one");
+      v.dualEnergy = true;
+    }
+    if (!channels.empty()) {
+      v.tfChannels = channels;
+      v.tfChannelsWhere = "--tf-channels";
+    }
   }
 }
 

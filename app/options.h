@@ -31,6 +31,8 @@ struct CommonRenderOptions {
   std::optional<double> wideSigma;   // boundary-aware: Gaussian sigma in voxels
   std::optional<int> wideFootprint;  // boundary-aware: 3 or 4 voxels per axis
   std::string tfFile;                // a TF file (Easel, ParaView or Slicer) for every volume
+  std::string tfChannels;            // "80 kV,140 kV": the channels the TF reads
+  bool dualEnergy = false;           // the input directory holds a dual-energy pair
   std::string backend;
   std::optional<double> gpuBudgetMiB;
 };
@@ -40,6 +42,8 @@ void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o);
 void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s);
 // --tf FILE: that function (loaded and checked now) for every volume of the scene.
 void applyTransferFunctionFile(const CommonRenderOptions& o, Scene& scene);
+// --tf-channels A[,B] and --dual-energy for every volume of the scene.
+void applyChannelOptions(const CommonRenderOptions& o, Scene& scene);
 gl::Backend backendFromOptions(const CommonRenderOptions& o);
 void applyGpuBudget(const CommonRenderOptions& o);
 

@@ -28,6 +28,7 @@ void runQuality(const QualityCommandOptions& o) {
   if (!o.preset.empty())
     for (auto& v : scene.volumes) v.transferFunction = o.preset;
   applyTransferFunctionFile(o.common, scene);
+  applyChannelOptions(o.common, scene);
   // Ladders are for comparing settings: a small default image keeps the CPU reference at step
   // 1/16 affordable (the scene's own size applies only when --size is not given).
   scene.render.width = scene.render.height = 128;

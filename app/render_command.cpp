@@ -104,6 +104,12 @@ void printNmd(const NmdVolume& nmd, const NmdUpdateStats& update) {
               update.milliseconds);
 }
 
+std::string joinChannels(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
   Frame frame = prepareFrame(
       scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); },
@@ -133,6 +139,13 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
     r.device = ctx->description();
     r.variant = stats.key.name();
     if (o.explain) {
+      if (frame.channels.size() > 1 || frame.channels.front().rfind("channel ", 0) != 0)
+        std::printf("channels drawn: %s%s\n", joinChannels(frame.channels).c_str(),
+                    frame.channels.size() == 2
+                        ? (std::string(" (") + channelLayoutName(frame.job.settings.channelLayout) +
+                           " layout)")
+                              .c_str()
+                        : "");
       std::printf("shader key:  %s\n", stats.key.name().c_str());
       for (const auto& [name, value] : stats.key.defines())
         std::printf("  #define %s %s\n", name.c_str(), value.c_str());
@@ -217,6 +230,7 @@ void run(const RenderOptions& o) {
   if (!o.preset.empty())
     for (auto& v : scene.volumes) v.transferFunction = o.preset;
   applyTransferFunctionFile(o.common, scene);
+  applyChannelOptions(o.common, scene);
   applyCommonOptions(o.common, scene.render);
   applyVesselOptions(o.vessels, scene);
   std::string output = o.output.empty() ? scene.output : o.output;
@@ -249,7 +263,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("render", "Render a scene, study or phantom to an image");
   cmd->add_option("input", o->input,
                   "scene.json, a volume file, a DICOM directory, or "
-                  "phantom:torso|vessels|partial-volume|air-pockets|sinus")
+                  "phantom:torso|vessels|partial-volume|air-pockets|sinus|dual-energy")
       ->required();
   cmd->add_option("-o,--output", o->output, "Output image (PNG)");
   cmd->add_option("--preset", o->preset, "Transfer-function preset for the volume (e.g. ct-bone)");

@@ -58,6 +58,7 @@ struct Interaction {
 void run(const ViewOptions& o) {
   Scene scene = sceneForInput(o.input);
   applyTransferFunctionFile(o.common, scene);
+  applyChannelOptions(o.common, scene);
   applyCommonOptions(o.common, scene.render);
   applyVesselOptions(o.vessels, scene);
   if (o.common.size.empty()) scene.render.width = scene.render.height = 512;

@@ -14,9 +14,11 @@ namespace easel {
 
 namespace {
 
-void accumulate(KernelSums& s, double w, const glm::dvec3& gw, double probability, double y) {
+void accumulate(KernelSums& s, double w, const glm::dvec3& gw, double probability, double y,
+                double second) {
   const double wp = w * probability;
   s.num += wp * y;
+  s.numSecond += wp * second;
   s.den += wp;
   s.gradNum += gw * (probability * y);
   s.gradDen += gw * probability;
@@ -46,6 +48,7 @@ FeatureValue normaliseKernel(const KernelSums& s, double validityLow, double val
   v.defined = true;
   const double offset = s.num / s.den;
   v.z = s.origin + offset;
+  v.zSecond = s.originSecond + s.numSecond / s.den;
   v.gradient = (s.gradNum - offset * s.gradDen) / s.den;
   return v;
 }
@@ -127,6 +130,10 @@ BoundaryAwareReference::BoundaryAwareReference(const Volume& volume, const Bound
       probabilities_(data.probabilities),
       settings_(settings),
       gradientToWorld_(glm::transpose(glm::inverse(glm::dmat3(volume.voxelToWorld)))) {
+  if (data.features.overChannels != (volume.components() == 2))
+    throw Error("boundary-aware reconstruction: the features are over " +
+                std::string(data.features.overChannels ? "two channels" : "one value") +
+                ", but the volume has " + std::to_string(volume.components()) + " channels");
   const std::size_t groups = std::size_t((data.features.count() + 3) / 4);
   if (support_.size() != groups || probabilities_.size() != groups)
     throw Error("boundary-aware reconstruction: " + std::to_string(support_.size()) +
@@ -181,6 +188,9 @@ bool BoundaryAwareReference::sample(const glm::dvec3& p,
   // zero gradient exactly (float sums of large values leave rounding noise that shading would
   // turn into speckle).
   const double origin = volume_.valueClamped(int(b.x), int(b.y), int(b.z));
+  const bool second = features_.overChannels;  // a two-channel volume: sum channel 1 as well
+  const double originSecond =
+      second ? volume_.valueClamped(int(b.x), int(b.y), int(b.z), 1) : 0.0;
   std::array<KernelSums, kMaxBoundaryFeatures> tri{}, wide{};
   double triWeight = 0.0, wideWeightSum = 0.0;
   for (int oz = lo.z; oz <= hi.z; ++oz)
@@ -191,7 +201,8 @@ bool BoundaryAwareReference::sample(const glm::dvec3& p,
             glm::ivec3(b) + glm::ivec3(ox, oy, oz), glm::ivec3(0),
             glm::ivec3(volume_.dims()[0] - 1, volume_.dims()[1] - 1, volume_.dims()[2] - 1));
         const double y = volume_.value(voxel.x, voxel.y, voxel.z);
-        if (!std::isfinite(y)) return false;
+        const double y2 = second ? volume_.value(voxel.x, voxel.y, voxel.z, 1) : 0.0;
+        if (!std::isfinite(y) || !std::isfinite(y2)) return false;
         const glm::dvec3 d = glm::dvec3(ox, oy, oz) - fr;
         double wt = 0.0, ww = 0.0;
         glm::dvec3 gt(0.0), gw(0.0);
@@ -207,16 +218,18 @@ bool BoundaryAwareReference::sample(const glm::dvec3& p,
           const std::size_t k = std::size_t(f);
           if (!(F[k] > 0.0)) continue;
           const double prob = probability(f, voxel);
-          if (inner && beta[k] > 0.0) accumulate(tri[k], wt, gt, prob, y - origin);
-          if (anyWide && beta[k] < 1.0) accumulate(wide[k], ww, gw, prob, y - origin);
+          if (inner && beta[k] > 0.0)
+            accumulate(tri[k], wt, gt, prob, y - origin, y2 - originSecond);
+          if (anyWide && beta[k] < 1.0)
+            accumulate(wide[k], ww, gw, prob, y - origin, y2 - originSecond);
         }
       }
 
   for (int f = 0; f < nf; ++f) {
     const std::size_t k = std::size_t(f);
     if (!(F[k] > 0.0)) continue;
-    tri[k].weight = triWeight, tri[k].origin = origin;
-    wide[k].weight = wideWeightSum, wide[k].origin = origin;
+    tri[k].weight = triWeight, tri[k].origin = origin, tri[k].originSecond = originSecond;
+    wide[k].weight = wideWeightSum, wide[k].origin = origin, wide[k].originSecond = originSecond;
     const FeatureValue vt =
         beta[k] > 0.0 ? normaliseKernel(tri[k], settings_.validityLow, settings_.validityHigh)
                       : FeatureValue{};
@@ -227,8 +240,8 @@ bool BoundaryAwareReference::sample(const glm::dvec3& p,
     double alpha = 0.0;
     auto add = [&](const FeatureValue& v, double share) {
       if (!v.defined || !(share > 0.0)) return;
-      const glm::dvec4 visual =
-          features_.visualAt(f, v.z, glm::length(gradientToWorld_ * v.gradient));
+      const glm::dvec4 visual = features_.visualAt(
+          f, v.z, second ? v.zSecond : glm::length(gradientToWorld_ * v.gradient));
       const double a = share * v.validity * visual.a;
       if (!(a > 0.0)) return;
       rgb += a * glm::dvec3(visual);

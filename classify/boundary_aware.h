@@ -33,6 +33,8 @@ namespace easel {
 struct KernelSums {
   double num = 0.0, den = 0.0, weight = 0.0, origin = 0.0;
   glm::dvec3 gradNum{0.0}, gradDen{0.0};
+  // Two-channel volumes: the same weighted sum of channel 1 (its gradient is not needed).
+  double numSecond = 0.0, originSecond = 0.0;
 };
 
 // The feature-specific value a kernel's sums define, and how much to trust it.
@@ -41,6 +43,7 @@ struct FeatureValue {
   double validity = 0.0;
   double z = 0.0;
   glm::dvec3 gradient{0.0};  // of z, index space
+  double zSecond = 0.0;      // the signal in channel 1 (two-channel volumes)
 };
 // Never divides by a denominator below validityLow * weight (>= kMinValidityLow * weight), so
 // no denominator, down to 0, can blow up.

@@ -33,10 +33,6 @@ BoundaryFeatures BoundaryFeatures::of(const TransferFunction& tf, int tableSize,
                     "\"soft-tissue\") or use standard reconstruction");
       continue;
     }
-    if (w.axes == WidgetAxes::TwoChannels)
-      throw Error(prefix + name +
-                  " is a 2D widget over two channels: two-channel (dual-energy) "
-                  "volumes are not supported by this build yet");
     const std::string label = canonicalLabel(w.label);
     if (drawn(w) && std::find(f.labels.begin(), f.labels.end(), label) == f.labels.end())
       f.labels.push_back(label);
@@ -56,9 +52,10 @@ BoundaryFeatures BoundaryFeatures::of(const TransferFunction& tf, int tableSize,
   f.lo = lo, f.hi = hi;
 
   f.overGradient = tf.axes() == WidgetAxes::ValueGradient;
-  if (f.overGradient) {
-    // As RenderJob::classificationTable2D: gradient magnitude needs fewer entries than value.
-    f.ny = std::max(2, f.n / 4);
+  f.overChannels = tf.axes() == WidgetAxes::TwoChannels;
+  if (f.twoD()) {
+    // As RenderJob::classificationTable2D.
+    f.ny = table2DRows(tf.axes(), f.n);
     const glm::dvec2 y = tf.yDomain();
     f.ylo = y.x, f.yhi = y.y > y.x ? y.y : y.x + 1.0;
   }
@@ -68,7 +65,7 @@ BoundaryFeatures BoundaryFeatures::of(const TransferFunction& tf, int tableSize,
       if (drawn(w) && canonicalLabel(w.label) == f.labels[k]) own.push_back(w);
     const TransferFunction alone(std::move(own), tf.combineRule());
     auto x = [&](int i) { return lo + (hi - lo) * double(i) / double(f.n - 1); };
-    if (f.overGradient) {
+    if (f.twoD()) {
       TfLut2D t;
       t.xlo = lo, t.xhi = hi, t.ylo = f.ylo, t.yhi = f.yhi, t.nx = f.n, t.ny = f.ny;
       t.rgba.resize(std::size_t(f.n) * std::size_t(f.ny));
@@ -88,8 +85,8 @@ BoundaryFeatures BoundaryFeatures::of(const TransferFunction& tf, int tableSize,
   return f;
 }
 
-glm::dvec4 BoundaryFeatures::visualAt(int feature, double z, double gradientMagnitude) const {
-  if (overGradient) return visual2D[std::size_t(feature)].sample(z, gradientMagnitude);
+glm::dvec4 BoundaryFeatures::visualAt(int feature, double z, double y) const {
+  if (twoD()) return visual2D[std::size_t(feature)].sample(z, y);
   return visual[std::size_t(feature)].sample(z);
 }
 

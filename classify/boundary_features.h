@@ -24,22 +24,24 @@ struct BoundaryFeatures {
   int n = 0;                  // entries per table
   std::vector<TfLut> visual;  // one per feature
   // Functions over (value, gradient magnitude): each feature's visual is a 2D table over
-  // (z_f, |grad z_f|), n by ny entries, y over [ylo, yhi]; `visual` is then empty.
+  // (z_f, |grad z_f|), n by ny entries, y over [ylo, yhi]; `visual` is then empty. Functions
+  // over two channels: the same over (z_f, z'_f), z'_f the feature's signal in channel 1.
   bool overGradient = false;
+  bool overChannels = false;
+  bool twoD() const { return overGradient || overChannels; }
   double ylo = 0.0, yhi = 1.0;
   int ny = 0;
   std::vector<TfLut2D> visual2D;
 
   // Throws easel::Error naming `where` when a drawn widget has no label (it has no classifier
-  // to reconstruct from), when a widget is over two channels (two-channel volumes come with
-  // dual-energy support), when no drawn widget is labelled, or when there are more than
+  // to reconstruct from), when no drawn widget is labelled, or when there are more than
   // kMaxBoundaryFeatures labels with drawn widgets.
   static BoundaryFeatures of(const TransferFunction& tf, int tableSize, const std::string& where);
 
   int count() const { return int(labels.size()); }
-  // Feature f's colour and opacity at signal value z whose world gradient has this magnitude
-  // (read only by functions over gradient magnitude).
-  glm::dvec4 visualAt(int feature, double z, double gradientMagnitude) const;
+  // Feature f's colour and opacity at signal value z; y is its world gradient's magnitude
+  // (functions over gradient magnitude) or its channel-1 signal (over two channels), else unread.
+  glm::dvec4 visualAt(int feature, double z, double y) const;
 };
 
 }  // namespace easel

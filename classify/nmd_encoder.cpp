@@ -81,6 +81,26 @@ std::vector<double> boxSums(const std::vector<float>& perVoxel, const NmdGrid& g
   return values;
 }
 
+// Over (channel 0, channel 1) of a two-channel volume (a dual-energy pair): both at the voxel.
+std::vector<float> twoChannelProbabilities(const Volume& volume,
+                                           const MaterialClassifiers& classifiers,
+                                           const std::string& material) {
+  const int label = labelIndex(classifiers, material);
+  const auto& d = volume.dims();
+  std::vector<float> p(volume.voxelCount());
+  parallelFor(d[2], 0, [&](int k) {
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i) {
+        const double a = volume.value(i, j, k, 0), b = volume.value(i, j, k, 1);
+        p[(std::size_t(k) * std::size_t(d[1]) + std::size_t(j)) * std::size_t(d[0]) +
+          std::size_t(i)] = std::isfinite(a) && std::isfinite(b)
+                                ? float(classifiers.probabilities(a, b)[std::size_t(label) + 1])
+                                : std::numeric_limits<float>::quiet_NaN();
+      }
+  });
+  return p;
+}
+
 }  // namespace
 
 std::vector<float> storedValueProbabilities(const Volume& volume,
@@ -125,6 +145,7 @@ std::vector<float> gradientMagnitudes(const Volume& volume) {
 std::vector<float> materialProbabilities(const Volume& volume,
                                          const MaterialClassifiers& classifiers,
                                          const std::string& material) {
+  if (volume.components() == 2) return twoChannelProbabilities(volume, classifiers, material);
   checkScalar(volume);
   const std::size_t n = volume.voxelCount();
   std::vector<float> p(n);

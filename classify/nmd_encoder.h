@@ -13,8 +13,9 @@
 namespace easel {
 
 // P(C_m | y) of the material with this canonical label, per voxel (x fastest); NaN where the
-// voxel is not finite. For classifiers over (value, gradient magnitude), y is both at the voxel. Throws easel::Error when the function has no such label or the volume
-// has several components.
+// voxel is not finite. For classifiers over (value, gradient magnitude), y is both at the voxel;
+// on a two-channel volume, y is channel 1's value (channel 0 is the value). Throws easel::Error
+// when the function has no such label or the volume has more than two components.
 std::vector<float> materialProbabilities(const Volume& volume,
                                          const MaterialClassifiers& classifiers,
                                          const std::string& material);

@@ -2,6 +2,8 @@
 # VTK is included only by files under io/.
 add_library(easel_data
   volume.cpp
+  joint_histogram.cpp
+  channels.cpp
   camera.cpp
   image.cpp
   file_replace.cpp

@@ -144,6 +144,37 @@ void Volume::computeStatistics() const {
   statsValid_ = true;
 }
 
+std::string Volume::channelName(int c) const {
+  if (c >= 0 && std::size_t(c) < channels.size() && !channels[std::size_t(c)].name.empty())
+    return channels[std::size_t(c)].name;
+  return "channel " + std::to_string(c);
+}
+
+ValueRange Volume::channelRange(int c) const {
+  if (c < 0 || c >= components_)
+    throw Error("channel " + std::to_string(c) + " does not exist: the volume has " +
+                std::to_string(components_));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  const std::size_t n = voxelCount(), stride = std::size_t(components_);
+  auto scan = [&](const auto* p) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = double(p[i * stride + std::size_t(c)]);
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  switch (type_) {
+    case VoxelType::U8: scan(as<std::uint8_t>()); break;
+    case VoxelType::I16: scan(as<std::int16_t>()); break;
+    case VoxelType::U16: scan(as<std::uint16_t>()); break;
+    case VoxelType::F32: scan(as<float>()); break;
+  }
+  if (lo > hi) return {0.0, 0.0};
+  const double a = lo * slopeOf(c) + interceptOf(c), b = hi * slopeOf(c) + interceptOf(c);
+  return {std::min(a, b), std::max(a, b)};
+}
+
 ValueRange Volume::storedRange() const {
   if (!statsValid_) computeStatistics();
   return stored_;

@@ -60,18 +60,18 @@ class Volume {
   template <class T>
   const T* as() const { return reinterpret_cast<const T*>(bytes_.data()); }
 
-  // Stored (raw) value, no rescale. Index order x fastest.
+  // Stored (raw) value, no rescale. Index order x fastest, channels interleaved per voxel.
   double stored(int i, int j, int k, int c = 0) const;
   void setStored(int i, int j, int k, double v, int c = 0);
-  // Physical value (HU for CT): stored * slope + intercept.
+  // Physical value (HU for CT): stored * slope + intercept of channel c.
   double value(int i, int j, int k, int c = 0) const {
-    return stored(i, j, k, c) * rescaleSlope + rescaleIntercept;
+    return stored(i, j, k, c) * slopeOf(c) + interceptOf(c);
   }
   // The physical value with indices clamped to the grid, as a CLAMP_TO_EDGE texture fetch reads
   // it: what every CPU kernel reads at and beyond the volume's faces.
-  double valueClamped(int i, int j, int k) const {
+  double valueClamped(int i, int j, int k, int c = 0) const {
     return value(std::clamp(i, 0, dims_[0] - 1), std::clamp(j, 0, dims_[1] - 1),
-                 std::clamp(k, 0, dims_[2] - 1));
+                 std::clamp(k, 0, dims_[2] - 1), c);
   }
 
   // Geometry.
@@ -82,9 +82,33 @@ class Volume {
   // Sets voxelToWorld from spacing, origin (centre of voxel 0) and direction cosines (columns).
   void setGeometry(glm::dvec3 spacing, glm::dvec3 origin, const glm::dmat3& direction);
 
-  // HU (or other physical unit) rescale applied to stored values.
+  // HU (or other physical unit) rescale applied to stored values (of channel 0 when `channels`
+  // is given).
   double rescaleSlope = 1.0;
   double rescaleIntercept = 0.0;
+
+  // A multi-channel volume (a dual-energy pair, co-registered MR contrasts) names each channel
+  // and gives it its own rescale, since its files or series each had their own. Empty: the
+  // channels are unnamed and share rescaleSlope/Intercept. When given it has components()
+  // entries, and channels[0] agrees with rescaleSlope/Intercept (code that reads only channel
+  // 0 through them stays right); data/channels.h builds and checks such volumes.
+  struct Channel {
+    std::string name;  // "80 kV", "T1"; unique within the volume
+    double slope = 1.0;
+    double intercept = 0.0;
+    bool operator==(const Channel&) const = default;
+  };
+  std::vector<Channel> channels;
+  double slopeOf(int c) const {
+    return channels.empty() ? rescaleSlope : channels[std::size_t(c)].slope;
+  }
+  double interceptOf(int c) const {
+    return channels.empty() ? rescaleIntercept : channels[std::size_t(c)].intercept;
+  }
+  // channels[c].name, or "channel c" for unnamed channels.
+  std::string channelName(int c) const;
+  // Range of channel c's finite physical values (not cached: one pass over the voxels).
+  ValueRange channelRange(int c) const;
 
   // Range of finite stored values, and of physical values (after rescale). Computed on demand
   // and cached; call invalidateStatistics() after editing voxels.

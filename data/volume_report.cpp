@@ -62,6 +62,12 @@ std::string describeVolume(const Volume& v) {
   std::snprintf(buf, sizeof buf, "value range:  [%.6g, %.6g]%s\n", pr.min, pr.max,
                 v.rescaleIntercept <= -1000.0 ? " HU" : "");
   out << buf;
+ for (int c = 0; c < v.components() && v.components() > 1; ++c) {
+    const ValueRange r = v.channelRange(c);
+    std::snprintf(buf, sizeof buf, "channel %d:    %s: value = stored * %.6g %+.6g, range [%.6g, %.6g]\n",
+                  c, v.channelName(c).c_str(), v.slopeOf(c), v.interceptOf(c), r.min, r.max);
+    out << buf;
+  }
   if (v.nonFiniteCount() > 0)
     out << "non-finite:   " << v.nonFiniteCount() << " NaN/Inf voxels (rendered transparent)\n";
   for (const auto& w : v.warnings) out << "warning:      " << w << "\n";

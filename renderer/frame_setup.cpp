@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "data/channels.h"
 #include "data/error.h"
+#include "data/io/dicom_dual_energy.h"
+#include "data/io/load_channels.h"
 #include "data/io/load_volume.h"
 #include "data/phantom/phantom.h"
 #include "tf/presets.h"
@@ -15,6 +18,12 @@ Volume loadSceneVolume(const VolumeEntry& entry) {
   Volume v;
   if (!entry.phantom.empty()) {
     v = makePhantom(entry.phantom, entry.phantomOptions);
+  } else if (!entry.channels.empty()) {
+    std::vector<ChannelFile> files;
+    for (const ChannelEntry& c : entry.channels) files.push_back({c.file, c.name, c.series});
+    v = loadChannels(files);
+  } else if (entry.dualEnergy) {
+    v = loadDualEnergyStudy(entry.file, entry.lowSeries, entry.highSeries);
   } else {
     LoadOptions options;
     options.seriesUid = entry.series;
@@ -75,6 +84,33 @@ Scene sceneForInput(const std::string& input) {
   return scene;
 }
 
+std::vector<int> drawnChannels(const VolumeEntry& entry, const Volume& volume,
+                               const TransferFunction& tf) {
+  const int needed = tf.axes() == WidgetAxes::TwoChannels ? 2 : 1;
+  const std::string where = entry.where.empty() ? volume.source : entry.where;
+  const std::string name = tf.name().empty() ? "the transfer function" : "'" + tf.name() + "'";
+  if (needed > volume.components())
+    throw Error(where + ": " + name + " is 2D over two channels, but the volume has one; give "
+                "the entry \"channels\" (files on one grid) or a dual-energy pair "
+                "(\"dual_energy\"), or use a 1D function");
+  if (!entry.tfChannels.empty() && int(entry.tfChannels.size()) != needed)
+    throw Error((entry.tfChannelsWhere.empty() ? where : entry.tfChannelsWhere) + ": " + name +
+                " reads " + std::to_string(needed) + (needed == 1 ? " channel" : " channels") +
+                ", but tf_channels names " + std::to_string(entry.tfChannels.size()));
+  std::vector<int> which;
+  for (int i = 0; i < needed; ++i)
+    which.push_back(entry.tfChannels.empty()
+                        ? i
+                        : channelIndex(volume, entry.tfChannels[std::size_t(i)],
+                                       entry.tfChannelsWhere.empty() ? where
+                                                                     : entry.tfChannelsWhere));
+  if (needed == 2 && which[0] == which[1])
+    throw Error((entry.tfChannelsWhere.empty() ? where : entry.tfChannelsWhere) + ": " + name +
+                " is over two channels; tf_channels names channel '" +
+                volume.channelName(which[0]) + "' twice");
+  return which;
+}
+
 Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust,
                    const Progress& progress) {
   if (scene.volumes.empty()) throw Error(scene.path + ": the scene has no volume to render");
@@ -95,6 +131,14 @@ Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust,
   f.volume = std::make_unique<Volume>(loadSceneVolume(*visible[0]));
   f.transferFunction = resolveTransferFunction(scene, *visible[0], *f.volume);
   if (adjust) adjust(f.transferFunction);
+  // Only the channels the function reads go on to the renderers (and their GPU memory).
+  const std::vector<int> which = drawnChannels(*visible[0], *f.volume, f.transferFunction);
+  for (int c : which) f.channels.push_back(f.volume->channelName(c));
+  if (f.volume->components() > 1) {
+    const bool all = int(which.size()) == f.volume->components() &&
+                     std::is_sorted(which.begin(), which.end());
+    if (!all) f.volume = std::make_unique<Volume>(selectChannels(*f.volume, which));
+  }
   f.job.volume = f.volume.get();
   f.job.camera = scene.camera ? *scene.camera : defaultCamera(*f.volume);
   f.job.settings = scene.render;

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "data/scene/scene.h"
 #include "classify/nmd_cache.h"
@@ -28,6 +29,13 @@ TransferFunction resolveTransferFunction(const Scene& scene, const VolumeEntry& 
 // upper part of its value range.
 TransferFunction defaultTransferFunction(const Volume& volume);
 
+// The channels of `volume` that `tf` reads, by index: one for a 1D function, two for a
+// function over two channels, as the entry's tf_channels names them (default: the first one or
+// two). Error naming the entry for a two-channel function on a one-channel volume, a count that
+// does not match the function, or an unknown or repeated channel.
+std::vector<int> drawnChannels(const VolumeEntry& entry, const Volume& volume,
+                               const TransferFunction& tf);
+
 // An anterior view (camera on the patient's front, head up) framing the volume's box.
 Camera defaultCamera(const Volume& volume);
 
@@ -43,6 +51,8 @@ struct Frame {
   // The NMD of the function's spatial conditions: call updateConditions after changing it.
   NmdCache nmdCache;
   int entry = 0;  // the drawn volume's index in scene.volumes
+  // The names of the channels drawn (the volume holds only these, in this order).
+  std::vector<std::string> channels;
   // Vessel shifts (updateVesselShift): where the field came from, and what tuning it cost.
   std::string shiftSource;  // the field file, or the cache file
   ShiftCacheReport shiftCache;

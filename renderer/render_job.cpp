@@ -10,7 +10,7 @@
 namespace easel {
 
 TfLut2D RenderJob::classificationTable2D() const {
-  const int nx = settings.tfTableSize, ny = std::max(2, settings.tfTableSize / 4);
+  const int nx = settings.tfTableSize, ny = table2DRows(tf.axes(), settings.tfTableSize);
   const TfLut2D t = tf.bake2D(nx, ny);
   return opacityPerSample() ? t : t.withCorrectedOpacity(stepInUnits());
 }
@@ -91,15 +91,16 @@ void RenderJob::checkSupported() const {
   if (analyticEvaluation() && !widgets)
     throw Error("analytic transfer-function evaluation needs the function's widgets; this job "
                 "has only a table (use tf_evaluation \"table\")");
-  if (tf.axes() == WidgetAxes::TwoChannels)
-    throw Error(name + " is 2D over two channels; two-channel (dual-energy) volumes are not "
-                "supported by this build yet, so it cannot be drawn");
+  if (volume) checkChannels(name);
   if (tf.is2D() && settings.classification == Classification::PreIntegrated)
     throw Error(name + " is 2D: pre-integration is defined for 1D functions (use "
                 "classification \"post\")");
-  if (tf.is2D() && settings.classification == Classification::Pre)
+  if (tf.axes() == WidgetAxes::ValueGradient && settings.classification == Classification::Pre)
     throw Error(name + " is 2D over gradient magnitude, which does not exist at single voxels: "
                 "pre-classification needs a 1D function (use classification \"post\")");
+  if (tf.axes() == WidgetAxes::TwoChannels && settings.classification == Classification::Pre)
+    throw Error(name + " is 2D over two channels; pre-classification is implemented for 1D "
+                "functions only (use classification \"post\")");
   if (settings.classification == Classification::Pre &&
       settings.kernel == Kernel::TricubicBSpline)
     throw Error("pre-classification interpolates classified voxels trilinearly; it has no "
@@ -113,6 +114,19 @@ void RenderJob::checkSupported() const {
   if (conditioned()) checkConditions(name);
   if (boundaryAware()) checkBoundaryAware(name);
   if (shifted()) checkVesselShift(name);
+}
+
+void RenderJob::checkChannels(const std::string& name) const {
+  const int n = volume->components();
+  const std::string source = volume->source.empty() ? "the volume" : "'" + volume->source + "'";
+  if (tf.axes() == WidgetAxes::TwoChannels && n != 2)
+    throw Error(name + " is 2D over two channels, but " + source + " has " + std::to_string(n) +
+                (n == 1 ? " channel: give the volume two (\"channels\" or \"dual_energy\")"
+                        : " channels: pick two with \"tf_channels\""));
+  if (tf.axes() != WidgetAxes::TwoChannels && n != 1)
+    throw Error(source + " has " + std::to_string(n) + " channels, and " + name +
+                " reads one: pick it with \"tf_channels\", or use a function over two "
+                "channels");
 }
 
 void RenderJob::checkVesselShift(const std::string& name) const {

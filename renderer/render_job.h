@@ -10,7 +10,9 @@
 //    pre (at the voxels, opacity-weighted trilinear: the blurry baseline) or pre-integrated
 //    (per segment between consecutive samples, from tf/preintegration.h's table);
 //  - evaluation (RenderSettings::tfEvaluation) through the baked table (1D, or 2D over value and
-//    gradient magnitude; linear/bilinear interpolation) or analytically from the widgets;
+//    gradient magnitude or over two channels; linear/bilinear interpolation) or analytically
+//    from the widgets. A function over two channels draws a two-channel volume: x is channel
+//    0's reconstructed value, y channel 1's, and shading uses channel 0's gradient;
 //  - opacity correction a' = 1 - (1 - a)^(dt / unitDistance), in a form stable for tiny steps;
 //  - optional Blinn-Phong headlight shading from central differences (one voxel) of the
 //    reconstructed physical value, the gradient mapped to world by the inverse transpose;
@@ -112,8 +114,8 @@ struct RenderJob {
   TfLut classificationTable() const {
     return opacityPerSample() ? lut : lut.withCorrectedOpacity(stepInUnits());
   }
-  // The 2D table of a 2D function: settings.tfTableSize by a quarter of it (gradient magnitude
-  // needs fewer entries than value), opacities corrected like the 1D table's.
+  // The 2D table of a 2D function: settings.tfTableSize by table2DRows of it, opacities
+  // corrected like the 1D table's.
   TfLut2D classificationTable2D() const;
   // An upper bound of the opacity for values in [a, b], for empty-space skipping, from what the
   // frame samples (the table, or the widgets when evaluation is analytic).
@@ -125,8 +127,8 @@ struct RenderJob {
 
   // Throws easel::Error for combinations that do not exist, saying what to change: analytic or
   // 2D evaluation without the function's widgets, pre-integration of a 2D function, pre-
-  // classification with the cubic kernel or of a 2D function, two-channel functions (their
-  // volumes come with dual-energy support); spatial conditions other than post-classified
+  // classification with the cubic kernel or of a 2D function; a function over two channels on
+  // a volume without exactly two, or a 1D one on a volume with several; spatial conditions other than post-classified
   // with the NMD of their materials over this volume; boundary-aware reconstruction other than
   // post-classified and trilinear, or without its features' support over this volume; vessel
   // shifts other than post-classified through tables of a 1D function without conditions or
@@ -134,6 +136,7 @@ struct RenderJob {
   void checkSupported() const;
 
  private:
+  void checkChannels(const std::string& name) const;
   void checkConditions(const std::string& name) const;
   void checkBoundaryAware(const std::string& name) const;
   void checkVesselShift(const std::string& name) const;

@@ -5,7 +5,8 @@
 # against brute force, image-level intermixing and VTK's vtkMultiVolume for 2, 3 and 4 volumes;
 # the neighbourhood meta-data of spatial conditions against SciPy, and the frame cost of rules;
 # boundary-aware reconstruction against trilinear for 1, 2 and 4 features (cost and error);
-# Sato vesselness (3 and 5 scales) against scikit-image's sato.
+# Sato vesselness (3 and 5 scales) against scikit-image's sato; two-channel frames (dual-energy
+# phantom, stroke T2/FLAIR) against one channel, packed against separate textures.
 # JSON lines go to build/bench/*.jsonl (boundary: one document, build/bench/boundary.json).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,7 +15,7 @@ bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release --target easel_bench_raycast easel_bench_tf easel_bench_bsp \
   easel_bench_fusion easel_bench_nmd easel_bench_boundary easel_bench_vesselness \
-  easel_bench_vessel_shift
+  easel_bench_vessel_shift easel_bench_channels
 mkdir -p build/bench
 export LP_NUM_THREADS="${LP_NUM_THREADS:-2}"
 build/release/tests/bench/easel_bench_raycast --size 512 --frames "${FRAMES:-5}" \
@@ -30,3 +31,5 @@ build/release/tests/bench/easel_bench_boundary --size 256 --frames "${FRAMES:-5}
 build/release/tests/bench/easel_bench_vesselness --frames "${FRAMES:-5}" \
   --work-dir build/bench/vesselness | tee build/bench/vesselness.jsonl
 build/release/tests/bench/easel_bench_vessel_shift --frames "${FRAMES:-5}" | tee build/bench/vessel_shift.jsonl
+build/release/tests/bench/easel_bench_channels --size 256 --frames "${FRAMES:-5}" \
+  | tee build/bench/channels.json

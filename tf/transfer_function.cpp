@@ -194,6 +194,10 @@ std::vector<std::string> TransferFunction::labels() const {
   return l;
 }
 
+int table2DRows(WidgetAxes axes, int n) {
+  return std::max(2, axes == WidgetAxes::TwoChannels ? n / 2 : n / 4);
+}
+
 TableCoordinate tableCoordinate(double value, double lo, double hi, int n) {
   const double x = std::clamp((value - lo) / (hi - lo) * (n - 1), 0.0, double(n - 1));
   const int i = std::min(int(x), n - 2);

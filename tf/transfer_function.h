@@ -61,6 +61,11 @@ struct TfLut2D {
   TfLut2D withCorrectedOpacity(double stepInUnits) const;
 };
 
+// Rows (y entries) of a 2D table with n columns over these axes: gradient magnitude needs fewer
+// entries than value (a quarter); a second channel spans values like the first (a half, since
+// the table is n times that).
+int table2DRows(WidgetAxes axes, int n);
+
 class TransferFunction {
  public:
   TransferFunction() = default;

@@ -3,10 +3,13 @@
 #include <vtkDICOMDictionary.h>
 #include <vtkDICOMDirectory.h>
 #include <vtkDICOMItem.h>
+#include <vtkDICOMMetaData.h>
+#include <vtkDICOMParser.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <system_error>
 
@@ -15,6 +18,31 @@
 
 namespace easel::dicom {
 namespace fs = std::filesystem;
+
+namespace {
+
+// The attributes that relate series of one study to each other are not in vtkDICOMDirectory's
+// series records: they come from the series' first file (its header only, the parser stops at
+// the pixel data). A file that cannot be parsed leaves them unknown; loading the series reports
+// the file.
+void readRelations(const std::string& file, DicomSeriesInfo& info) {
+  auto meta = vtkSmartPointer<vtkDICOMMetaData>::New();
+  auto parser = vtkSmartPointer<vtkDICOMParser>::New();
+  const auto errors = ErrorCollector::attach(parser);
+  parser->SetMetaData(meta);
+  parser->SetFileName(file.c_str());
+  parser->Update();
+  if (parser->GetErrorCode() != 0 || !errors->messages.empty()) return;
+  if (info.studyUid.empty()) info.studyUid = meta->Get(DC::StudyInstanceUID).AsString();
+  info.frameOfReferenceUid = meta->Get(DC::FrameOfReferenceUID).AsString();
+  const vtkDICOMValue& kvp = meta->Get(DC::KVP);
+  if (kvp.IsValid() && kvp.GetNumberOfValues() > 0) {
+    const double v = kvp.GetDouble(0);
+    if (std::isfinite(v) && v > 0.0) info.kvp = v;
+  }
+}
+
+}  // namespace
 
 std::string canonicalPath(const fs::path& p) {
   std::error_code ec;
@@ -71,12 +99,14 @@ DirectoryScan scanDicomDirectory(const fs::path& dir) {
       series.info.modality = record.Get(DC::Modality).AsString();
       series.info.patientName = patient.Get(DC::PatientName).AsUTF8String();
       series.info.studyDescription = studyRecord.Get(DC::StudyDescription).AsUTF8String();
+      series.info.studyUid = studyRecord.Get(DC::StudyInstanceUID).AsString();
       vtkStringArray* files = scanner->GetFileNamesForSeries(s);
       for (vtkIdType i = 0; files && i < files->GetNumberOfValues(); ++i) {
         series.files.push_back(files->GetValue(i));
         inSeries.insert(canonicalPath(fs::path(series.files.back())));
       }
       series.info.sliceCount = static_cast<int>(series.files.size());
+      if (!series.files.empty()) readRelations(series.files.front(), series.info);
       out.series.push_back(std::move(series));
     }
   }

@@ -149,6 +149,16 @@ Volume loadDicomSeries(const fs::path& path, const std::string& seriesUid) {
 
   std::vector<std::string> warnings;
   const dicom::ScannedSeries& series = chooseSeries(scan, path, dir, seriesUid, warnings);
+  Volume v = dicom::loadScannedSeries(scan, series, dir);
+  warnings.insert(warnings.end(), v.warnings.begin(), v.warnings.end());
+  v.warnings = std::move(warnings);
+  return v;
+}
+
+Volume dicom::loadScannedSeries(const dicom::DirectoryScan& scan,
+                                const dicom::ScannedSeries& series, const fs::path& dir) {
+  const std::string where = dir.string();
+  std::vector<std::string> warnings;
   reportSkippedFiles(scan, warnings);
 
   std::vector<SliceFile> files;

@@ -9,6 +9,7 @@ target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vtk_messages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtk_image_convert.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_volume.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/load_channels.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtk_image_files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/legacy_vtk_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/metaimage_header.cpp

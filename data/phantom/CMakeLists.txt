@@ -7,4 +7,5 @@ target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/partial_volume_phantom.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/air_pocket_phantom.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sinus_phantom.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dual_energy_phantom.cpp
 )

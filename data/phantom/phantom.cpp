@@ -6,6 +6,7 @@
 
 #include "data/error.h"
 #include "data/phantom/air_pocket_phantom.h"
+#include "data/phantom/dual_energy_phantom.h"
 #include "data/phantom/partial_volume_phantom.h"
 #include "data/phantom/random.h"
 #include "data/phantom/sinus_phantom.h"
@@ -51,6 +52,7 @@ const char* materialName(Material m) {
     case Material::Bone: return "bone";
     case Material::Lung: return "lung";
     case Material::Vessel: return "vessel";
+    case Material::Iodine: return "iodine";
   }
   return "?";
 }
@@ -131,7 +133,7 @@ Volume PhantomTruth::sampleMaterials() const {
 }
 
 std::vector<std::string> phantomNames() {
-  return {"torso", "vessels", "partial-volume", "air-pockets", "sinus"};
+  return {"torso", "vessels", "partial-volume", "air-pockets", "sinus", "dual-energy"};
 }
 
 std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
@@ -141,13 +143,18 @@ std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
   if (name == "partial-volume") return std::make_unique<PartialVolumePhantom>(options);
   if (name == "air-pockets") return std::make_unique<AirPocketPhantom>(options);
   if (name == "sinus") return std::make_unique<SinusPhantom>(options);
+  if (name == "dual-energy") return std::make_unique<DualEnergyPhantom>(options);
   std::string names;
   for (const auto& n : phantomNames()) names += (names.empty() ? "" : ", ") + n;
   throw Error("unknown phantom '" + name + "' (known: " + names + ")");
 }
 
 Volume makePhantom(const std::string& name, const PhantomOptions& options) {
-  return makePhantomTruth(name, options)->sample();
+  const auto truth = makePhantomTruth(name, options);
+  // The dual-energy phantom's volume is its pair of channels, not its 80 kV image alone.
+  if (const auto* dual = dynamic_cast<const DualEnergyPhantom*>(truth.get()))
+    return dual->sampleDualEnergy();
+  return truth->sample();
 }
 
 Volume makeTorsoPhantom(const PhantomOptions& options) { return TorsoPhantom(options).sample(); }
@@ -159,5 +166,8 @@ Volume makeAirPocketPhantom(const PhantomOptions& options) {
   return AirPocketPhantom(options).sample();
 }
 Volume makeSinusPhantom(const PhantomOptions& options) { return SinusPhantom(options).sample(); }
+Volume makeDualEnergyPhantom(const PhantomOptions& options) {
+  return DualEnergyPhantom(options).sampleDualEnergy();
+}
 
 }  // namespace easel

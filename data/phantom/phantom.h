@@ -55,11 +55,13 @@ class PhantomTruth {
   PhantomOptions options_;
 };
 
-// "torso", "vessels", "partial-volume", "air-pockets", "sinus".
+// "torso", "vessels", "partial-volume", "air-pockets", "sinus", "dual-energy".
 std::vector<std::string> phantomNames();
 // Throws easel::Error listing phantomNames() on an unknown name.
 std::unique_ptr<PhantomTruth> makePhantomTruth(const std::string& name,
                                                const PhantomOptions& options);
+// The phantom's volume: sample(), except "dual-energy", whose volume has two channels (80 kV,
+// 140 kV; DualEnergyPhantom::sampleDualEnergy).
 Volume makePhantom(const std::string& name, const PhantomOptions& options);
 
 Volume makeTorsoPhantom(const PhantomOptions& options);
@@ -67,5 +69,6 @@ Volume makeVesselPhantom(const PhantomOptions& options);
 Volume makePartialVolumePhantom(const PhantomOptions& options);
 Volume makeAirPocketPhantom(const PhantomOptions& options);
 Volume makeSinusPhantom(const PhantomOptions& options);
+Volume makeDualEnergyPhantom(const PhantomOptions& options);
 
 }  // namespace easel

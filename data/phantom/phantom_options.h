@@ -19,8 +19,9 @@ struct PhantomOptions {
   bool operator==(const PhantomOptions&) const = default;
 };
 
-// What the analytic phantom has at a point, before any blur or noise.
-enum class Material : std::uint8_t { Air, Fat, SoftTissue, Blood, Bone, Lung, Vessel };
+// What the analytic phantom has at a point, before any blur or noise. Values are stored in label
+// maps (U8), so new materials go at the end.
+enum class Material : std::uint8_t { Air, Fat, SoftTissue, Blood, Bone, Lung, Vessel, Iodine };
 const char* materialName(Material m);
 
 }  // namespace easel

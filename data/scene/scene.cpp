@@ -1,5 +1,6 @@
 #include "data/scene/scene.h"
 
+#include <tuple>
 #include <utility>
 
 #include "data/enum_names.h"
@@ -37,6 +38,7 @@ void compareRender(Differ& d, const RenderSettings& a, const RenderSettings& b) 
   d("render.empty_space_skipping", a.emptySpaceSkipping, b.emptySpaceSkipping);
   d("render.skip_block", a.skipBlock, b.skipBlock);
   d("render.opacity_correction", a.opacityCorrection, b.opacityCorrection);
+  d("render.channel_layout", a.channelLayout, b.channelLayout);
   d("render.tf_evaluation", a.tfEvaluation, b.tfEvaluation);
   d("render.tf_table_size", a.tfTableSize, b.tfTableSize);
   d("render.classification", a.classification, b.classification);
@@ -87,6 +89,14 @@ std::optional<Classification> classificationFromName(const std::string& name) {
                       classificationName);
 }
 
+const char* channelLayoutName(ChannelLayout l) {
+  return l == ChannelLayout::Packed ? "packed" : "separate";
+}
+
+std::optional<ChannelLayout> channelLayoutFromName(const std::string& name) {
+  return enumFromName(name, {ChannelLayout::Packed, ChannelLayout::Separate}, channelLayoutName);
+}
+
 const char* opacityCorrectionName(OpacityCorrection c) {
   return c == OpacityCorrection::Table ? "table" : "per-sample";
 }
@@ -118,6 +128,10 @@ std::string sceneDifference(const Scene& a, const Scene& b) {
     d(p + "weight", x.weight, y.weight);
     if (!x.phantom.empty()) d(p + "phantom options", x.phantomOptions, y.phantomOptions);
     d(p + "vessel_shift", x.vesselShift, y.vesselShift);
+    d(p + "channels", x.channels, y.channels);
+    d(p + "dual_energy", std::tie(x.dualEnergy, x.lowSeries, x.highSeries),
+      std::tie(y.dualEnergy, y.lowSeries, y.highSeries));
+    d(p + "tf_channels", x.tfChannels, y.tfChannels);
   }
   d("meshes.size", a.meshes.size(), b.meshes.size());
   for (std::size_t i = 0; i < a.meshes.size() && i < b.meshes.size(); ++i) {

@@ -50,6 +50,12 @@ enum class Classification { Post, Pre, PreIntegrated };
 const char* classificationName(Classification c);  // "post", "pre", "pre-integrated"
 std::optional<Classification> classificationFromName(const std::string& name);
 
+// How a two-channel volume goes onto the GPU: one two-channel texture (one fetch per tap reads
+// both) or one texture per channel (two fetches). docs/dual-energy.md has the measured costs.
+enum class ChannelLayout { Packed, Separate };
+const char* channelLayoutName(ChannelLayout l);  // "packed", "separate"
+std::optional<ChannelLayout> channelLayoutFromName(const std::string& name);
+
 // Default table resolution: chosen from the measured error/cost figures (docs/benchmarks.md).
 inline constexpr int kDefaultTfTableSize = 1024;
 
@@ -68,6 +74,7 @@ struct RenderSettings {
   int preIntegrationSize = 256;         // entries per axis of the pre-integration table
   Reconstruction reconstruction = Reconstruction::Standard;
   BoundaryAwareSettings boundaryAware;  // read when reconstruction is boundary-aware
+  ChannelLayout channelLayout = ChannelLayout::Packed;  // two-channel volumes only
   glm::dvec4 background{0.0, 0.0, 0.0, 1.0};
   // Stop a ray when its opacity reaches this (1: never). 1 - 1/255: what is left behind cannot
   // change an 8-bit pixel by more than one level (VTK uses the same threshold).
@@ -89,6 +96,18 @@ struct TransferFunctionSpec {
   std::shared_ptr<const JsonLocator> locator;  // lines of the scene text
 };
 
+// One channel of a multi-channel volume entry: a file or DICOM folder (with an optional series)
+// on the grid of the entry's first channel.
+struct ChannelEntry {
+  std::string file;
+  std::string series;
+  std::string name;                     // empty: the file's stem
+  std::string where;
+  bool operator==(const ChannelEntry& o) const {
+    return file == o.file && series == o.series && name == o.name;
+  }
+};
+
 struct VolumeEntry {
   std::string file;                     // file or DICOM directory (resolved against the scene dir)
   std::string phantom;                  // or a built-in phantom: "torso", "vessels",
@@ -101,6 +120,16 @@ struct VolumeEntry {
   bool visible = true;                  // hidden volumes are not loaded or drawn
   double weight = 1.0;                  // fused scenes: scales the volume's sample opacity, [0, 1]
   VesselShiftSettings vesselShift;      // "vessel_shift": local shifts of its vessel widget
+  // Multi-channel volumes (docs/dual-energy.md). "channels": files on one grid, instead of
+  // "file"/"phantom"; "dual_energy": "file" is a DICOM folder holding a dual-energy pair (the
+  // two series found by kV and frame of reference, or named by low_series / high_series).
+  std::vector<ChannelEntry> channels;
+  bool dualEnergy = false;
+  std::string lowSeries, highSeries;
+  // "tf_channels": the channel (1D function) or channels (2D function over two channels) the
+  // transfer function reads, by name or index; empty: the first one or two.
+  std::vector<std::string> tfChannels;
+  std::string tfChannelsWhere;
   std::string where;
   std::string transferFunctionWhere;    // of the "transfer_function" value, for resolver errors
 };

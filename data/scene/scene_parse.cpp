@@ -102,14 +102,73 @@ glm::dmat4 Reader::transform(const Json& j, const std::string& pointer) const {
 VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
   checkKeys(j, pointer,
             {"file", "phantom", "series", "transform", "transfer_function", "visible", "weight",
-             "dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma", "vessel_shift"});
+             "dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma", "vessel_shift",
+             "channels", "dual_energy", "tf_channels"});
   VolumeEntry v;
   v.where = where(pointer);
   const Json* file = member(j, "file");
   const Json* phantom = member(j, "phantom");
-  if (file && phantom) fail(pointer, "has both 'file' and 'phantom'; give one");
-  if (!file && !phantom) fail(pointer, "needs 'file' (a volume or DICOM folder) or 'phantom'");
-  if (file) {
+  const Json* channels = member(j, "channels");
+  if (int(file != nullptr) + int(phantom != nullptr) + int(channels != nullptr) > 1)
+    fail(pointer, "gives more than one of 'file', 'phantom' and 'channels'; give one");
+  if (!file && !phantom && !channels)
+    fail(pointer, "needs 'file' (a volume or DICOM folder), 'phantom' or 'channels'");
+  if (const Json* t = member(j, "tf_channels")) {
+    const std::string p = at(pointer, "tf_channels");
+    if (!t->is_array() || t->empty() || t->size() > 2)
+      fail(p, "expected 1 or 2 channel names or indices, got " + describeJson(*t));
+    for (std::size_t i = 0; i < t->size(); ++i) {
+      const Json& c = (*t)[i];
+      if (c.is_number_unsigned())
+        v.tfChannels.push_back(std::to_string(c.get<std::uint64_t>()));
+      else
+        v.tfChannels.push_back(string(c, JsonLocator::child(p, i)));
+    }
+    v.tfChannelsWhere = where(p);
+  }
+  if (const Json* d = member(j, "dual_energy")) {
+    const std::string p = at(pointer, "dual_energy");
+    if (!file) fail(p, "'dual_energy' needs 'file': the DICOM folder holding the pair");
+    if (d->is_boolean()) {
+      v.dualEnergy = d->get<bool>();
+    } else {
+      checkKeys(*d, p, {"low_series", "high_series"});
+      const Json* lo = member(*d, "low_series");
+      const Json* hi = member(*d, "high_series");
+      if (!lo || !hi) fail(p, "needs both 'low_series' and 'high_series' (SeriesInstanceUIDs)");
+      v.dualEnergy = true;
+      v.lowSeries = string(*lo, at(p, "low_series"));
+      v.highSeries = string(*hi, at(p, "high_series"));
+    }
+    if (v.dualEnergy && member(j, "series"))
+      fail(at(pointer, "series"), "a dual-energy pair names its series in 'dual_energy'");
+  }
+  if (channels) {
+    const std::string p = at(pointer, "channels");
+    if (!channels->is_array() || channels->empty() || channels->size() > 4)
+      fail(p, "expected 1 to 4 channels, got " + describeJson(*channels));
+    for (std::size_t i = 0; i < channels->size(); ++i) {
+      const Json& c = (*channels)[i];
+      const std::string cp = JsonLocator::child(p, i);
+      checkKeys(c, cp, {"file", "series", "name"});
+      ChannelEntry e;
+      e.where = where(cp);
+      const Json* f = member(c, "file");
+      if (!f) fail(cp, "needs 'file' (a volume or DICOM folder)");
+      e.file = path(*f, at(cp, "file"));
+      if (const Json* s = member(c, "series")) e.series = string(*s, at(cp, "series"));
+      if (const Json* n = member(c, "name")) e.name = string(*n, at(cp, "name"));
+      for (const ChannelEntry& other : v.channels)
+        if (!e.name.empty() && other.name == e.name)
+          fail(at(cp, "name"), "channel name '" + e.name + "' is used twice");
+      v.channels.push_back(std::move(e));
+    }
+    for (const char* key : {"dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma",
+                            "series"})
+      if (member(j, key))
+        fail(at(pointer, key), std::string("'") + key +
+                                   "' does not apply to 'channels' (a channel names its series)");
+  } else if (file) {
     v.file = path(*file, at(pointer, "file"));
     for (const char* key : {"dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma"})
       if (member(j, key))
@@ -230,7 +289,7 @@ RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
             {"size", "step", "kernel", "shading", "empty_space_skipping", "skip_block",
              "opacity_correction", "tf_evaluation", "tf_table_size", "classification",
              "preintegration_size", "reconstruction", "boundary_aware", "background",
-             "early_termination"});
+             "early_termination", "channel_layout"});
   RenderSettings r;
   if (const Json* s = member(j, "size")) {
     const std::string p = at(pointer, "size");
@@ -251,6 +310,9 @@ RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
   if (const Json* c = member(j, "opacity_correction"))
     r.opacityCorrection = named(*c, at(pointer, "opacity_correction"), "opacity correction",
                                 opacityCorrectionFromName, {"table", "per-sample"});
+  if (const Json* c = member(j, "channel_layout"))
+    r.channelLayout = named(*c, at(pointer, "channel_layout"), "channel layout",
+                            channelLayoutFromName, {"packed", "separate"});
   if (const Json* c = member(j, "tf_evaluation"))
     r.tfEvaluation = named(*c, at(pointer, "tf_evaluation"), "transfer-function evaluation",
                            tfEvaluationFromName, {"table", "analytic"});

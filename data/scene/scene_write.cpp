@@ -96,10 +96,24 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
       e["noise_hu"] = o.noiseHU;
       if (v.phantom == "torso") e["contrast"] = o.contrast;
       if (v.phantom == "partial-volume" || v.phantom == "sinus") e["psf_sigma"] = o.psfSigma;
+    } else if (!v.channels.empty()) {
+      Json channels = Json::array();
+      for (const ChannelEntry& c : v.channels) {
+        Json ce;
+        ce["file"] = relativePath(c.file, baseDir, absolutize);
+        if (!c.series.empty()) ce["series"] = c.series;
+        if (!c.name.empty()) ce["name"] = c.name;
+        channels.push_back(ce);
+      }
+      e["channels"] = channels;
     } else {
       e["file"] = relativePath(v.file, baseDir, absolutize);
       if (!v.series.empty()) e["series"] = v.series;
+      if (v.dualEnergy && v.lowSeries.empty()) e["dual_energy"] = true;
+      if (v.dualEnergy && !v.lowSeries.empty())
+        e["dual_energy"] = Json{{"low_series", v.lowSeries}, {"high_series", v.highSeries}};
     }
+    if (!v.tfChannels.empty()) e["tf_channels"] = v.tfChannels;
     if (!isIdentity(v.transform)) e["transform"] = matrix(v.transform);
     if (!v.transferFunction.empty()) e["transfer_function"] = v.transferFunction;
     if (!v.visible) e["visible"] = false;
@@ -151,6 +165,7 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   e["empty_space_skipping"] = r.emptySpaceSkipping;
   e["skip_block"] = r.skipBlock;
   e["opacity_correction"] = opacityCorrectionName(r.opacityCorrection);
+  if (r.channelLayout != ChannelLayout::Packed) e["channel_layout"] = channelLayoutName(r.channelLayout);
   e["tf_evaluation"] = tfEvaluationName(r.tfEvaluation);
   e["tf_table_size"] = r.tfTableSize;
   e["classification"] = classificationName(r.classification);

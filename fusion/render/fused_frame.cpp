@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "data/channels.h"
 #include "data/error.h"
 #include "data/io/load_volume.h"
 #include "renderer/frame_setup.h"
@@ -50,8 +51,12 @@ FusedFrame prepareFusedFrame(const Scene& scene) {
     fv.name = (e.where.empty() ? "volumes[" + std::to_string(i) + "]" : e.where) + " (" +
               file + ")";
     f.job.volumes.push_back(std::move(fv));
-    setTransferFunction(f.job, int(f.job.volumes.size()) - 1,
-                        resolveTransferFunction(scene, e, *f.volumes.back()));
+    const TransferFunction tf = resolveTransferFunction(scene, e, *f.volumes.back());
+    // A multi-channel volume takes part through the one channel its (1D) function reads; 2D
+    // functions are refused by the fused job whatever the volume.
+    if (f.volumes.back()->components() > 1 && !tf.is2D())
+      *f.volumes.back() = selectChannels(*f.volumes.back(), drawnChannels(e, *f.volumes.back(), tf));
+    setTransferFunction(f.job, int(f.job.volumes.size()) - 1, tf);
   }
   if (f.job.volumes.empty())
     throw Error(scene.path + ": every volume of the scene is hidden (\"visible\": false); "

@@ -215,7 +215,7 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
     rec.gradientToWorld = glm::mat4(glm::dmat4(glm::transpose(glm::dmat3(w2i))));
     const auto& d = fv.volume->dims();
     rec.dims = glm::ivec4(d[0], d[1], d[2], 0);
-    rec.valueMap = glm::vec4(uploads_.at(fv.volume)->gpu.valueMap, 0.0f, 0.0f);
+    rec.valueMap = uploads_.at(fv.volume)->gpu.valueMap;
     const double scale = double(tableSize - 1) / (t.hi - t.lo);
     rec.table = glm::vec4(float(t.lo), float(scale), float(tableSize), float(i));
     rec.sampling = glm::vec4(float(fv.weight), float(dt / fv.opacityUnitDistance), 0.0f, 0.0f);

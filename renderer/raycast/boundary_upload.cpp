@@ -15,13 +15,13 @@ void BoundaryUpload::prepare(const RenderJob& job, const ShaderKey& key, Raycast
   if (data_ != job.boundary) {
     *this = BoundaryUpload();  // free before allocating (GPU budget)
     const BoundaryFeatures& f = data.features;
-    // One row per feature, or ny rows per feature for functions over gradient magnitude.
+    // One row per feature, or ny rows per feature for 2D functions.
     std::vector<glm::vec4> rows;
     for (const TfLut& visual : f.visual)
       rows.insert(rows.end(), visual.rgba.begin(), visual.rgba.end());
     for (const TfLut2D& visual : f.visual2D)
       rows.insert(rows.end(), visual.rgba.begin(), visual.rgba.end());
-    const int height = f.count() * (f.overGradient ? f.ny : 1);
+    const int height = f.count() * (f.twoD() ? f.ny : 1);
     features_ =
         gl::Texture::create2D(GL_RGBA32F, f.n, height, rows.size() * 16,
                               "boundary-aware feature tables (" + std::to_string(f.count()) +

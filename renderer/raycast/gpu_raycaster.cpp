@@ -19,6 +19,7 @@ struct GpuRaycaster::VolumeUpload {
   const void* bytes = nullptr;
   std::size_t byteSize = 0;
   std::uint64_t revision = 0;
+  ChannelLayout layout = ChannelLayout::Packed;
   VolumeTexture gpu;
   // Empty-space skipping: the min/max grid for one block size, its occupancy for one TF.
   MinMaxGrid grid;
@@ -33,10 +34,12 @@ GpuRaycaster::GpuRaycaster() {
 
 GpuRaycaster::~GpuRaycaster() = default;
 
-GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v) {
+GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v, ChannelLayout layout) {
+  if (v.components() != 2) layout = ChannelLayout::Packed;  // one texture whatever is asked
   // The revision catches voxels edited in place (same buffer, same size).
   if (volume_ && volume_->volume == &v && volume_->bytes == v.data() &&
-      volume_->byteSize == v.byteSize() && volume_->revision == v.revision())
+      volume_->byteSize == v.byteSize() && volume_->revision == v.revision() &&
+      volume_->layout == layout)
     return *volume_;
   volume_.reset();  // free the old texture before allocating the new one (GPU budget)
   auto vu = std::make_unique<VolumeUpload>();
@@ -44,7 +47,8 @@ GpuRaycaster::VolumeUpload& GpuRaycaster::upload(const Volume& v) {
   vu->bytes = v.data();
   vu->byteSize = v.byteSize();
   vu->revision = v.revision();
-  vu->gpu = uploadVolumeTexture(v);
+  vu->layout = layout;
+  vu->gpu = uploadVolumeTexture(v, layout);
   volume_ = std::move(vu);
   return *volume_;
 }
@@ -113,7 +117,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
 
   ShaderKey key = shaderKeyFor(job);
   const FrameConditions conditions = FrameConditions::of(job, key);
-  VolumeUpload& vu = upload(vol);
+  VolumeUpload& vu = upload(vol, s.channelLayout);
   double occupiedFraction = -1.0;
   if (key.emptySpaceSkipping) {
     occupiedFraction = uploadOccupancy(vu, job, s.skipBlock, conditions);
@@ -136,7 +140,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   conditions_.prepare(job, key, conditions, p);
   boundary_.prepare(job, key, p);  // after the conditions: both use the NMD grid fields
   shift_.prepare(job, key, p);
-  p.valueMap = glm::vec4(vu.gpu.valueMap, 0.0f, 0.0f);
+  p.valueMap = vu.gpu.valueMap;
   const double dt = job.worldStep();
   p.march = glm::vec4(float(dt), float(job.stepInUnits()), float(s.earlyTermination),
                       job.camera.orthographic ? 1.0f : 0.0f);
@@ -151,6 +155,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   glUseProgram(prog.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
   glBindTextureUnit(0, vu.gpu.texture.id());
+  if (key.separateChannels) glBindTextureUnit(12, vu.gpu.second.id());
   tf_.bind(key);
   conditions_.bind(key);
   boundary_.bind(key);

@@ -55,7 +55,7 @@ class GpuRaycaster {
 
  private:
   struct VolumeUpload;
-  VolumeUpload& upload(const Volume& volume);
+  VolumeUpload& upload(const Volume& volume, ChannelLayout layout);
   // Returns the fraction of occupied bricks; keeps an occupancy texture only if skipping will be
   // used (fraction <= kSkippingPaysBelow) and frees it otherwise.
   double uploadOccupancy(VolumeUpload& vu, const RenderJob& job, int block,

@@ -45,7 +45,7 @@ std::vector<float> gpuReconstruct(const Volume& volume, Kernel kernel,
                                   const std::vector<glm::vec3>& positions) {
   const VolumeTexture vt = uploadVolumeTexture(volume);
   RaycastParams p{};
-  p.valueMap = glm::vec4(vt.valueMap, 0.0f, 0.0f);
+  p.valueMap = vt.valueMap;
   p.dims = glm::ivec4(volume.dims()[0], volume.dims()[1], volume.dims()[2], 1);
   std::vector<glm::vec4> in;
   in.reserve(positions.size());

@@ -49,6 +49,8 @@ std::map<std::string, std::string> ShaderKey::defines() const {
   if (classification == Classification::Pre) d["CLASSIFY_PRE"] = "1";
   if (classification == Classification::PreIntegrated) d["CLASSIFY_PREINTEGRATED"] = "1";
   if (tfUsesGradient) d["TF_USES_GRADIENT"] = "1";
+  if (twoChannels) d["TF_TWO_CHANNELS"] = "1";
+  if (twoChannels && separateChannels) d["CHANNELS_SEPARATE"] = "1";
   if (shading) d["SHADING"] = "1";
   if (emptySpaceSkipping) d["EMPTY_SPACE_SKIPPING"] = "1";
   if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
@@ -74,6 +76,7 @@ std::string ShaderKey::name() const {
          deEmphasisName(deEmphasis) + (conditionProduct ? "-product" : "");
   if (classification != Classification::Post) n += std::string("-") + classificationName(classification);
   if (tfUsesGradient) n += "-gradient";
+  if (twoChannels) n += separateChannels ? "-channels2-separate" : "-channels2";
   if (shading) n += "-shaded";
   if (emptySpaceSkipping) n += "-skip";
   if (opacityPerSample) n += "-persample";
@@ -96,6 +99,8 @@ ShaderKey shaderKeyFor(const RenderJob& job) {
   ShaderKey k = shaderKeyFor(s);
   const TransferFunction& tf = job.tf;
   k.tfUsesGradient = tf.axes() == WidgetAxes::ValueGradient;
+  k.twoChannels = tf.axes() == WidgetAxes::TwoChannels;
+  k.separateChannels = k.twoChannels && s.channelLayout == ChannelLayout::Separate;
   if (job.conditioned()) {
     k.conditionRules = int(tf.conditions.rules.size());
     k.nmdChannels = int(tf.conditions.materials().size());

@@ -27,6 +27,8 @@ struct ShaderKey {
   TfSource tfSource = TfSource::Table1D;
   Classification classification = Classification::Post;
   bool tfUsesGradient = false;  // a 2D function over (value, gradient magnitude)
+  bool twoChannels = false;     // a 2D function over the two channels of the volume
+  bool separateChannels = false;  // two channels: one texture each (else one RG texture)
   bool additive = false;        // analytic only: the TF's combination rule
   std::uint8_t widgetShapes = 0;  // analytic only: bit i set when WidgetShape(i) occurs
   // Spatial conditions (group tables or analytic; 0 rules: none of their code is compiled).
@@ -44,7 +46,7 @@ struct ShaderKey {
   std::string name() const;  // "raycast-trilinear-shaded-skip"
   auto tie() const {
     return std::tie(kernel, shading, emptySpaceSkipping, opacityPerSample, tfSource,
-                    classification, tfUsesGradient, additive, widgetShapes, conditionRules,
+                    classification, tfUsesGradient, twoChannels, separateChannels, additive, widgetShapes, conditionRules,
                     nmdChannels, deEmphasis, conditionProduct, boundaryFeatures, wideTent,
                     wideFootprint4, shiftColour);
   }

@@ -179,7 +179,7 @@ void TfUpload::prepare(const RenderJob& job, const ShaderKey& key,
     case TfSource::FeatureTables: {  // renderer/raycast/boundary_upload.h uploads them
       const BoundaryFeatures& f = job.boundary->features;
       setX(f.lo, f.hi, f.n);
-      if (f.overGradient) {
+      if (f.twoD()) {
         p.tfRangeY =
             glm::vec4(float(f.ylo), float(f.yhi), float((f.ny - 1) / (f.yhi - f.ylo)), 0.0f);
         p.tfInfo.z = f.ny;

@@ -14,64 +14,85 @@ struct TexelFormat {
   double scale;  // stored value = texel * scale
 };
 
-TexelFormat texelFormat(VoxelType t) {
+TexelFormat texelFormat(VoxelType t, int channels) {
   // Normalised integer formats keep 16-bit studies at their size on the GPU; the shader maps
   // texels back to stored values. int16 as SNORM maps -32768 to -32767 (GL clamps to -1).
   // 8-bit data goes up as R16: llvmpipe filters R8 with 8-bit weights (trilinear error 5.6e-3 of
   // the range measured by tests/raycast/probe_test.cpp, against < 1e-4 for R16).
+  const bool rg = channels == 2;
   switch (t) {
-    case VoxelType::U8: return {GL_R16, GL_RED, GL_UNSIGNED_SHORT, 255.0};
-    case VoxelType::U16: return {GL_R16, GL_RED, GL_UNSIGNED_SHORT, 65535.0};
-    case VoxelType::I16: return {GL_R16_SNORM, GL_RED, GL_SHORT, 32767.0};
-    case VoxelType::F32: return {GL_R32F, GL_RED, GL_FLOAT, 1.0};
+    case VoxelType::U8: return {rg ? GL_RG16 : GL_R16, rg ? GL_RG : GL_RED, GL_UNSIGNED_SHORT, 255.0};
+    case VoxelType::U16:
+      return {rg ? GL_RG16 : GL_R16, rg ? GL_RG : GL_RED, GL_UNSIGNED_SHORT, 65535.0};
+    case VoxelType::I16:
+      return {rg ? GL_RG16_SNORM : GL_R16_SNORM, rg ? GL_RG : GL_RED, GL_SHORT, 32767.0};
+    case VoxelType::F32: return {rg ? GL_RG32F : GL_R32F, rg ? GL_RG : GL_RED, GL_FLOAT, 1.0};
   }
   throw Error("unsupported voxel type");
 }
 
-// The first component, tightly packed; 8-bit values widened to 16 bits (x257, exact in unorm).
-std::vector<std::byte> texelsOf(const Volume& v) {
+// Channels [first, first + count) of every voxel, tightly packed; 8-bit values widened to 16
+// bits (x257, exact in unorm).
+std::vector<std::byte> texelsOf(const Volume& v, int first, int count) {
   const std::size_t size = voxelTypeSize(v.type());
   const std::size_t n = v.voxelCount(), stride = std::size_t(v.components());
+  const std::size_t c0 = std::size_t(first), cn = std::size_t(count);
   if (v.type() == VoxelType::U8) {
-    std::vector<std::byte> out(n * 2);
+    std::vector<std::byte> out(n * cn * 2);
     auto* dst = reinterpret_cast<std::uint16_t*>(out.data());
     const std::uint8_t* src = v.as<std::uint8_t>();
-    for (std::size_t i = 0; i < n; ++i) dst[i] = std::uint16_t(src[i * stride] * 257u);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < cn; ++c)
+        dst[i * cn + c] = std::uint16_t(src[i * stride + c0 + c] * 257u);
     return out;
   }
-  std::vector<std::byte> out(n * size);
+  std::vector<std::byte> out(n * cn * size);
   for (std::size_t i = 0; i < n; ++i)
-    std::copy_n(v.data() + i * stride * size, size, out.data() + i * size);
+    std::copy_n(v.data() + (i * stride + c0) * size, cn * size, out.data() + i * cn * size);
   return out;
 }
 
 std::size_t texelSize(VoxelType t) { return t == VoxelType::U8 ? 2 : voxelTypeSize(t); }
 
-}  // namespace
-
-VolumeTexture uploadVolumeTexture(const Volume& v) {
-  const TexelFormat f = texelFormat(v.type());
+// Channels [first, first + count) as one texture (count 1 or 2).
+gl::Texture channelTexture(const Volume& v, int first, int count, const std::string& what) {
+  const TexelFormat f = texelFormat(v.type(), count);
   const auto& d = v.dims();
-  VolumeTexture vt;
-  vt.texture = gl::Texture::create3D(
-      f.internal, d[0], d[1], d[2], v.voxelCount() * texelSize(v.type()),
-      "volume voxels " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+  gl::Texture tex = gl::Texture::create3D(
+      f.internal, d[0], d[1], d[2], v.voxelCount() * texelSize(v.type()) * std::size_t(count),
+      what + " " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
           std::to_string(d[2]) + " " + voxelTypeName(v.type()) +
           (v.source.empty() ? "" : " (" + v.source + ")"));
   std::vector<std::byte> packed;
   const void* pixels = v.data();
-  if (v.components() > 1 || v.type() == VoxelType::U8) {
-    packed = texelsOf(v);
+  if (v.components() != count || v.type() == VoxelType::U8) {
+    packed = texelsOf(v, first, count);
     pixels = packed.data();
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of odd width (511 columns) are not padded
-  glTextureSubImage3D(vt.texture.id(), 0, 0, 0, 0, d[0], d[1], d[2], f.format, f.type, pixels);
-  glTextureParameteri(vt.texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(vt.texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureSubImage3D(tex.id(), 0, 0, 0, 0, d[0], d[1], d[2], f.format, f.type, pixels);
+  glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    glTextureParameteri(vt.texture.id(), wrap, GL_CLAMP_TO_EDGE);
-  gl::checkError("uploading the volume texture");
-  vt.valueMap = glm::vec2(float(f.scale * v.rescaleSlope), float(v.rescaleIntercept));
+    glTextureParameteri(tex.id(), wrap, GL_CLAMP_TO_EDGE);
+  gl::checkError(("uploading the " + what + " texture").c_str());
+  return tex;
+}
+
+}  // namespace
+
+VolumeTexture uploadVolumeTexture(const Volume& v, ChannelLayout layout) {
+  const double scale = texelFormat(v.type(), 1).scale;
+  VolumeTexture vt;
+  if (v.components() == 2 && layout == ChannelLayout::Packed) {
+    vt.texture = channelTexture(v, 0, 2, "volume voxels (2 channels)");
+  } else {
+    vt.texture = channelTexture(v, 0, 1, "volume voxels");
+    if (v.components() == 2) vt.second = channelTexture(v, 1, 1, "volume voxels (channel 1)");
+  }
+  const int second = v.components() >= 2 ? 1 : 0;
+  vt.valueMap = glm::vec4(float(scale * v.slopeOf(0)), float(v.interceptOf(0)),
+                          float(scale * v.slopeOf(second)), float(v.interceptOf(second)));
   return vt;
 }
 

@@ -35,6 +35,7 @@ struct Prepared {
   bool table2D = false;
   bool perSample = false;      // correct each sample's opacity (else the table is corrected)
   bool usesGradient = false;   // 2D over gradient magnitude
+  bool twoChannels = false;    // 2D over two channels: y is channel 1's value
   ConditionProgram conditions;  // empty when the function has none
   ConditionTables groups;       // conditioned functions evaluated through tables
   std::optional<BoundaryAwareReference> boundary;  // boundary-aware reconstruction
@@ -61,6 +62,7 @@ Prepared prepare(const RenderJob& job) {
   if (job.groupTables()) p.groups = job.conditionTables(p.conditions);
   p.table2D = !p.analytic && job.tf.is2D();
   p.usesGradient = job.tf.axes() == WidgetAxes::ValueGradient;
+  p.twoChannels = job.tf.axes() == WidgetAxes::TwoChannels;
   // Analytic evaluation has no table to hold corrected opacities (as in shader_key.cpp).
   // Conditions de-emphasise after the lookup: the correction has to follow them.
   p.perSample = job.correctsPerSample();
@@ -183,7 +185,8 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
       if (job.settings.shading) gw = gradientWorld(vol, kernel, prep.gradientToWorld, p);
     } else {
       const double value = reconstructValue(vol, kernel, p);
-      if (!std::isfinite(value)) {  // kernel touched a NaN/Inf voxel: transparent
+      const double second = prep.twoChannels ? reconstructValue(vol, kernel, p, 1) : 0.0;
+      if (!std::isfinite(value) || !std::isfinite(second)) {  // kernel touched a NaN/Inf voxel
         haveFront = false;
         continue;
       }
@@ -198,7 +201,7 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
         front = value;
         c = glm::dvec4(seg.a > 0.0 ? glm::dvec3(seg) / seg.a : glm::dvec3(0.0), seg.a);
       } else {
-        c = classifyAt(job, prep, p, value, prep.usesGradient ? glm::length(gw) : 0.0);
+        c = classifyAt(job, prep, p, value, prep.usesGradient ? glm::length(gw) : second);
       }
     }
     const double a = prep.perSample ? correctedOpacity(c.a, prep.stepInUnits) : c.a;
@@ -231,8 +234,10 @@ std::vector<glm::dvec4> referenceSamples(const RenderJob& job,
       c = preClassify(job, prep, p);
     } else {
       const double value = reconstructValue(*job.volume, job.settings.kernel, p);
-      c = std::isfinite(value) ? classifyAt(job, prep, p, value, 0.0)
-                               : glm::dvec4(0.0, 0.0, 0.0, -1.0);
+      const double second =
+          prep.twoChannels ? reconstructValue(*job.volume, job.settings.kernel, p, 1) : 0.0;
+      c = std::isfinite(value) && std::isfinite(second) ? classifyAt(job, prep, p, value, second)
+                                                        : glm::dvec4(0.0, 0.0, 0.0, -1.0);
     }
     if (c.a > 0.0 && prep.perSample) c.a = correctedOpacity(c.a, prep.stepInUnits);
     out.push_back(c);

@@ -8,11 +8,11 @@
 
 namespace easel {
 
-double reconstructValue(const Volume& v, Kernel kernel, const glm::dvec3& p) {
+double reconstructValue(const Volume& v, Kernel kernel, const glm::dvec3& p, int c) {
   switch (kernel) {
-    case Kernel::Nearest: return sampleNearest(v, p);
-    case Kernel::Trilinear: return sampleTrilinear(v, p);
-    case Kernel::TricubicBSpline: return sampleBSpline64(v, p);
+    case Kernel::Nearest: return sampleNearest(v, p, c);
+    case Kernel::Trilinear: return sampleTrilinear(v, p, c);
+    case Kernel::TricubicBSpline: return sampleBSpline64(v, p, c);
   }
   return 0.0;
 }

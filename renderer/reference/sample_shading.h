@@ -10,7 +10,7 @@
 
 namespace easel {
 
-double reconstructValue(const Volume& v, Kernel kernel, const glm::dvec3& p);
+double reconstructValue(const Volume& v, Kernel kernel, const glm::dvec3& p, int c = 0);
 // Central differences one voxel apart in index space, mapped to world by `gradientToWorld`
 // (the inverse transpose of the voxel-to-world linear part).
 glm::dvec3 gradientWorld(const Volume& v, Kernel kernel, const glm::dmat3& gradientToWorld,

@@ -22,10 +22,15 @@ vec4 featureRow(int row, float value) {
 
 // Feature f's visual at signal value z with index-space gradient `gradient`: over (z, |grad z|)
 // for functions over gradient magnitude (TF_USES_GRADIENT: P.tfInfo.z rows per feature over
-// P.tfRangeY, interpolated as TfLut2D::sample does), else over z alone.
-vec4 featureVisual(int f, float z, vec3 gradient) {
-#ifdef TF_USES_GRADIENT
+// P.tfRangeY, interpolated as TfLut2D::sample does), over (z, zSecond) for functions over two
+// channels (TF_TWO_CHANNELS: zSecond is the feature's channel-1 signal), else over z alone.
+vec4 featureVisual(int f, float z, float zSecond, vec3 gradient) {
+#if defined(TF_USES_GRADIENT) || defined(TF_TWO_CHANNELS)
+#ifdef TF_TWO_CHANNELS
+  float g = zSecond;
+#else
   float g = length(mat3(P.gradientToWorld) * gradient);
+#endif
   vec2 n = vec2(P.tfRange.w, float(P.tfInfo.z));
   vec2 u = clamp(vec2(z * P.tfRange.z - P.tfRange.x * P.tfRange.z,
                       g * P.tfRangeY.z - P.tfRangeY.x * P.tfRangeY.z),
@@ -67,19 +72,24 @@ vec4 separable(vec2 x, vec2 y, vec2 z) {
 // One kernel's sums for four features at once (one vec4 lane per feature): w P y, w P and
 // their gradients per axis. vec4 lanes rather than per-feature arrays: llvmpipe keeps arrays
 // indexed in loops in memory, which made frames 3x slower.
+// numSecond: the same sum over channel 1 (two-channel volumes; never read otherwise).
 struct KernelSums {
   vec4 num, den;
   vec4 gradNumX, gradNumY, gradNumZ, gradDenX, gradDenY, gradDenZ;
+  vec4 numSecond;
 };
 
 KernelSums zeroSums() {
   return KernelSums(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0),
-                    vec4(0.0));
+                    vec4(0.0), vec4(0.0));
 }
 
-void accumulate(inout KernelSums s, float w, vec3 gw, vec4 prob, float y) {
+void accumulate(inout KernelSums s, float w, vec3 gw, vec4 prob, float y, float ySecond) {
   s.num += (w * y) * prob;
   s.den += w * prob;
+#ifdef TF_TWO_CHANNELS
+  s.numSecond += (w * ySecond) * prob;
+#endif
 #if defined(SHADING) || defined(TF_USES_GRADIENT)
   vec4 py = prob * y;
   s.gradNumX += gw.x * py;
@@ -94,11 +104,11 @@ void accumulate(inout KernelSums s, float w, vec3 gw, vec4 prob, float y) {
 // One voxel of weight (and gradient) w added to a kernel's sums for every feature: `prob`
 // holds the voxel's probabilities, `lanes` which features read this kernel.
 void addVoxel(inout KernelSums s0, inout KernelSums s1, inout float weight, vec4 w, float y,
-              vec4 prob0, vec4 prob1, vec4 lanes0, vec4 lanes1) {
+              float ySecond, vec4 prob0, vec4 prob1, vec4 lanes0, vec4 lanes1) {
   weight += w.x;
-  accumulate(s0, w.x, w.yzw, prob0 * lanes0, y);
+  accumulate(s0, w.x, w.yzw, prob0 * lanes0, y, ySecond);
 #if BA_FEATURES > 4
-  accumulate(s1, w.x, w.yzw, prob1 * lanes1, y);
+  accumulate(s1, w.x, w.yzw, prob1 * lanes1, y, ySecond);
 #endif
 }
 
@@ -107,7 +117,7 @@ void addVoxel(inout KernelSums s0, inout KernelSums s1, inout float weight, vec4
 // Sums relative to `origin` (the footprint's base voxel): see classify/boundary_aware.cpp.
 // Returns whether the kernel is valid there; `gradient` is its signal's gradient (index space).
 bool addKernel(int f, int c, float share, KernelSums s, float weight, float origin,
-               inout vec3 rgb, inout float alpha, out vec3 gradient) {
+               float originSecond, inout vec3 rgb, inout float alpha, out vec3 gradient) {
   gradient = vec3(0.0);
   if (!(weight > 0.0)) return false;
   float den = s.den[c];
@@ -120,7 +130,7 @@ bool addKernel(int f, int c, float share, KernelSums s, float weight, float orig
   gradient = (gradNum - offset * gradDen) / den;
 #endif
   if (!(share > 0.0)) return true;
-  vec4 visual = featureVisual(f, origin + offset, gradient);
+  vec4 visual = featureVisual(f, origin + offset, originSecond + s.numSecond[c] / den, gradient);
   float a = share * validity * visual.a;
   if (!(a > 0.0)) return true;
   rgb += a * visual.rgb;
@@ -175,13 +185,25 @@ bool boundaryAwareSample(vec3 p, vec3 rayDir, out vec4 result) {
   float triWeight = 0.0, wideWeightSum = 0.0;
   // Sums of w P (y - origin): a uniform neighbourhood gives z = origin and a zero gradient
   // exactly, where float sums of w P y would leave rounding noise that shading turns to speckle.
+#ifdef TF_TWO_CHANNELS
+  vec2 origins = voxelChannels(clamp(base, ivec3(0), top));
+  float origin = origins.x, originSecond = origins.y;
+#else
   float origin = texelValue(texelFetch(volumeTex, clamp(base, ivec3(0), top), 0).r);
+  float originSecond = 0.0;
+#endif
   for (int oz = lo.z; oz <= hi.z; ++oz)
     for (int oy = lo.y; oy <= hi.y; ++oy)
       for (int ox = lo.x; ox <= hi.x; ++ox) {
         ivec3 o = ivec3(ox, oy, oz);
         ivec3 voxel = clamp(base + o, ivec3(0), top);
-        float y = texelValue(texelFetch(volumeTex, voxel, 0).r);
+#ifdef TF_TWO_CHANNELS
+        vec2 ys = voxelChannels(voxel);
+        float y = ys.x, ySecond = ys.y - originSecond;
+        if (isnan(ySecond) || isinf(ySecond)) return false;
+#else
+        float y = texelValue(texelFetch(volumeTex, voxel, 0).r), ySecond = 0.0;
+#endif
         if (isnan(y) || isinf(y)) return false;
         vec3 d = vec3(o) - fr;
         bool inner = all(greaterThanEqual(o, ivec3(0))) && all(lessThanEqual(o, ivec3(1)));
@@ -195,11 +217,11 @@ bool boundaryAwareSample(vec3 p, vec3 rayDir, out vec4 result) {
         if (inner)
           addVoxel(tri0, tri1, triWeight,
                    separable(trilinearWeight(d.x), trilinearWeight(d.y), trilinearWeight(d.z)), y,
-                   p0, p1, triMask0, triMask1);
+                   ySecond, p0, p1, triMask0, triMask1);
         if (anyWide)
           addVoxel(wide0, wide1, wideWeightSum,
-                   separable(wideWeight(d.x), wideWeight(d.y), wideWeight(d.z)), y, p0, p1,
-                   wideMask0, wideMask1);
+                   separable(wideWeight(d.x), wideWeight(d.y), wideWeight(d.z)), y, ySecond, p0,
+                   p1, wideMask0, wideMask1);
       }
 
   vec3 weighted = vec3(0.0);
@@ -220,9 +242,10 @@ bool boundaryAwareSample(vec3 p, vec3 rayDir, out vec4 result) {
     vec3 rgb = vec3(0.0), triGradient, wideGradient;
     float alpha = 0.0;
     bool triValid = beta > 0.0 &&
-                    addKernel(f, c, beta, tri, triWeight, origin, rgb, alpha, triGradient);
-    bool wideValid = beta < 1.0 && addKernel(f, c, 1.0 - beta, wide, wideWeightSum, origin, rgb,
-                                             alpha, wideGradient);
+                    addKernel(f, c, beta, tri, triWeight, origin, originSecond, rgb, alpha,
+                              triGradient);
+    bool wideValid = beta < 1.0 && addKernel(f, c, 1.0 - beta, wide, wideWeightSum, origin,
+                                             originSecond, rgb, alpha, wideGradient);
     if (!(alpha > 0.0)) continue;
     rgb /= alpha;
 #ifdef SHADING

@@ -6,6 +6,7 @@
 //   TF_TABLE_1D | TF_TABLE_2D | TF_ANALYTIC | TF_GROUP_TABLES | TF_SHIFT_TABLES,
 //   WIDGET_*, TF_COMBINE_ADDITIVE    evaluation
 //   TF_USES_GRADIENT                 2D functions over (value, gradient magnitude)
+//   TF_TWO_CHANNELS, CHANNELS_SEPARATE   2D functions over two channels (one RG texture or two)
 //   CLASSIFY_PRE | CLASSIFY_PREINTEGRATED   (default: post-classification)
 //   SHADING, EMPTY_SPACE_SKIPPING, OPACITY_PER_SAMPLE
 //   SPATIAL_CONDITIONS, CONDITION_RULES, NMD_CHANNELS, DEEMPHASIS_*   (group tables or analytic)
@@ -121,7 +122,13 @@ void main() {
       vec4 c = preClassify(p);
       if (c.a < 0.0) continue;  // the kernel touched a NaN/Inf voxel
 #else
+#ifdef TF_TWO_CHANNELS
+      vec2 channels = reconstructChannels(p);
+      float value = channels.x;
+      if (isnan(channels.y) || isinf(channels.y)) continue;  // as below, for channel 1
+#else
       float value = reconstruct(p);
+#endif
       if (isnan(value) || isinf(value)) {  // kernel touched a NaN/Inf voxel: transparent
 #ifdef CLASSIFY_PREINTEGRATED
         haveFront = false;
@@ -133,6 +140,8 @@ void main() {
 #endif
 #if defined(TF_USES_GRADIENT)
       float y = length(gw);
+#elif defined(TF_TWO_CHANNELS)
+      float y = channels.y;
 #else
       float y = 0.0;
 #endif

@@ -17,30 +17,16 @@
 #include <nlohmann/json.hpp>
 
 #include "data/io/load_volume.h"
+#include "tests/app/cli_run.h"
 #include "tests/support/data_root.h"
 
 namespace easel {
 namespace {
 
-struct CliRun {
-  int exitCode;
-  std::string output;  // stdout and stderr
-};
-
-CliRun easel(const std::string& args) {
-  const std::string cmd = std::string(EASEL_EXE) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe.get())) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe.release());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::filesystem::path scratch(const std::string& name) {
-  return test::outputDir() / ("cli-" + name);
-}
+using test::CliRun;
+using test::easel;
+using test::scratch;
+using test::writeFile;
 
 TEST(Cli, RendersAPhantomToPng) {
   const auto out = scratch("torso.png");
@@ -272,11 +258,6 @@ TEST_P(CliBadInput, FailsWithAClearMessage) {
   EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
 }
 
-std::string writeFile(const std::string& name, const std::string& text) {
-  const auto p = scratch(name);
-  std::ofstream(p) << text;
-  return p.string();
-}
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliBadInput,
@@ -345,6 +326,11 @@ INSTANTIATE_TEST_SUITE_P(
 
 namespace easel {
 namespace {
+
+using test::CliRun;
+using test::easel;
+using test::scratch;
+using test::writeFile;
 
 std::string fusedScene() { return (test::sourceRoot() / "scenes/fused-phantoms.json").string(); }
 

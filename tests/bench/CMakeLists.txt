@@ -70,3 +70,14 @@ easel_warnings(easel_bench_vessel_shift)
 add_test(NAME bench_smoke_vessel_shift COMMAND easel_bench_vessel_shift --smoke)
 set_tests_properties(bench_smoke_vessel_shift PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+# Two-channel volumes (dual-energy phantom, stroke T2/FLAIR): the second channel's frame cost
+# against one channel and against a 2D function over gradient magnitude, packed against separate
+# textures, table against analytic.
+add_executable(easel_bench_channels channels_bench.cpp)
+target_link_libraries(easel_bench_channels PRIVATE easel_renderer easel_data easel_tf
+  easel_test_support CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_channels)
+add_test(NAME bench_smoke_channels COMMAND easel_bench_channels --smoke)
+set_tests_properties(bench_smoke_channels PROPERTIES LABELS "bench-smoke" TIMEOUT 300
+  ENVIRONMENT "LP_NUM_THREADS=2")

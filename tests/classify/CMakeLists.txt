@@ -59,6 +59,11 @@ easel_add_test(NAME easel_vesselness_tests
 easel_add_test(NAME easel_vesselness_data_tests SOURCES vesselness_data_test.cpp
   LIBS easel_classify easel_data nlohmann_json::nlohmann_json LABELS data)
 
+# Material separability against ground truth: known answers, faults, and iodine versus bone on the
+# dual-energy phantom for the best 1D and 2D functions and the shipped scenes/tf/dect-*.json.
+easel_add_test(NAME easel_separability_tests SOURCES material_separability_test.cpp
+  LIBS easel_classify LABELS unit)
+
 # Vessel visibility and lumen metrics (centreline rays, lumen masks) on analytic opacity fields.
 easel_add_test(NAME easel_vessel_metrics_tests SOURCES vessel_metrics_test.cpp
   LIBS easel_classify LABELS unit)

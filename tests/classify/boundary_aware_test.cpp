@@ -112,8 +112,12 @@ TEST(BoundaryFeatures, RefusesWhatItCannotReconstruct) {
   ellipse.axes = WidgetAxes::TwoChannels;
   ellipse.p = {40, 10, 50, 20};
   ellipse.label = "soft-tissue";
-  EXPECT_NE(message(TransferFunction({ellipse}, CombineRule::MaxOpacity)).find("two channels"),
-            std::string::npos);
+  // Over two channels it is a feature like any other: its visual is a 2D table over the
+  // feature's signal in both channels.
+  const BoundaryFeatures two =
+      BoundaryFeatures::of(TransferFunction({ellipse}, CombineRule::MaxOpacity), 64, "two.json");
+  EXPECT_TRUE(two.overChannels);
+  EXPECT_EQ(two.visual2D.size(), 1u);
 }
 
 TEST(BoundarySettings, ValidationNamesTheSetting) {

@@ -3,3 +3,6 @@ add_subdirectory(dicom)
 add_subdirectory(phantom)
 add_subdirectory(scene)
 add_subdirectory(histogram)
+
+# assembleChannels / selectChannels / channelIndex on volumes built in memory.
+easel_add_test(NAME easel_channels_tests SOURCES channels_test.cpp LABELS unit)

@@ -41,13 +41,13 @@ std::vector<glm::vec3> randomPositions(const Volume& v, int n) {
   return p;
 }
 
-double worstError(const Volume& v, Kernel kernel, double (*reference)(const Volume&,
-                                                                       const glm::dvec3&)) {
+double worstError(const Volume& v, Kernel kernel,
+                  double (*reference)(const Volume&, const glm::dvec3&, int)) {
   const auto pos = randomPositions(v, 4000);
   const auto gpu = gpuReconstruct(v, kernel, pos);
   double worst = 0.0;
   for (std::size_t i = 0; i < pos.size(); ++i)
-    worst = std::max(worst, std::abs(double(gpu[i]) - reference(v, glm::dvec3(pos[i]))));
+    worst = std::max(worst, std::abs(double(gpu[i]) - reference(v, glm::dvec3(pos[i]), 0)));
   return worst;
 }
 

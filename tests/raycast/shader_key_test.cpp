@@ -86,11 +86,23 @@ TEST(ShaderKey, ImpossibleCombinationsSayWhatToChange) {
   job.settings.classification = Classification::Pre;
   job.settings.kernel = Kernel::TricubicBSpline;
   EXPECT_THROW(shaderKeyFor(job), Error);
+  // A function over two channels needs a volume of two; a 1D one, a volume of one.
   RenderJob two;
   setTransferFunction(two, TransferFunction({widget(WidgetShape::Rectangle, {0, 1, 0, 1},
                                                     WidgetAxes::TwoChannels)},
                                             CombineRule::MaxOpacity));
+  const Volume scalar({4, 4, 4}, VoxelType::I16), pair({4, 4, 4}, VoxelType::I16, 2);
+  two.volume = &scalar;
   EXPECT_THROW(shaderKeyFor(two), Error);
+  two.volume = &pair;
+  EXPECT_TRUE(shaderKeyFor(two).twoChannels);
+  two.settings.channelLayout = ChannelLayout::Separate;
+  EXPECT_TRUE(shaderKeyFor(two).separateChannels);
+  EXPECT_NE(shaderKeyFor(two).name().find("channels2-separate"), std::string::npos);
+  job.volume = &pair;
+  job.settings.classification = Classification::Post;
+  job.settings.kernel = Kernel::Trilinear;
+  EXPECT_THROW(shaderKeyFor(job), Error);  // a 1D function on two channels: pick one
 }
 
 }  // namespace

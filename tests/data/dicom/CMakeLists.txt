@@ -2,7 +2,7 @@
 # vtk-dicom's own writer (unit); the shared real studies are read by the data tests.
 easel_add_test(NAME easel_dicom_tests
   SOURCES dicom_geometry_test.cpp dicom_pixels_test.cpp dicom_synthetic_test.cpp
-          synthetic_series.cpp
+          dual_energy_test.cpp synthetic_series.cpp
   LIBS ${VTK_LIBRARIES} VTK::DICOM
   LABELS unit)
 easel_add_test(NAME easel_dicom_data_tests

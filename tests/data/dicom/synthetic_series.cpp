@@ -47,10 +47,11 @@ class FixedSeriesUids : public vtkDICOMUIDGenerator {
 }  // namespace
 
 int syntheticValue(const SyntheticSeries& s, int i, int j, int k) {
-  return i + s.nx * (j + s.ny * (s.firstSlice + k));
+  return s.valueOffset + i + s.nx * (j + s.ny * (s.firstSlice + k));
 }
 
 glm::ivec3 syntheticIndex(const SyntheticSeries& s, int value) {
+  value -= s.valueOffset;
   return {value % s.nx, (value / s.nx) % s.ny, value / (s.nx * s.ny)};
 }
 
@@ -77,6 +78,8 @@ std::vector<fs::path> writeSynthetic(const fs::path& dir, const SyntheticSeries&
   auto meta = vtkSmartPointer<vtkDICOMMetaData>::New();
   meta->Set(DC::PatientName, "Synthetic^Phantom");
   meta->Set(DC::StudyDescription, "easel test study");
+  if (s.kvp > 0.0) meta->Set(DC::KVP, s.kvp);
+  if (!s.frameOfReferenceUid.empty()) meta->Set(DC::FrameOfReferenceUID, s.frameOfReferenceUid);
   auto generator = vtkSmartPointer<vtkDICOMCTGenerator>::New();
   if (!s.studyUid.empty() || !s.seriesUid.empty()) {
     auto uids = vtkSmartPointer<FixedSeriesUids>::New();

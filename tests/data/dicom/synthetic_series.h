@@ -19,13 +19,17 @@ struct SyntheticSeries {
   int firstSlice = 0;          // writes slices firstSlice .. firstSlice+nz-1 of the grid
   double slope = 1.0;
   double intercept = -1024.0;
+  int valueOffset = 0;  // added to every stored value (series that differ in their voxels)
   std::string filePrefix = "IM";
   std::string description = "synthetic";
   // Empty: the writer generates new UIDs. Set both to write parts of one series in two calls.
   std::string studyUid, seriesUid;
+  double kvp = 0.0;                 // KVP (0018,0060); 0: not written
+  std::string frameOfReferenceUid;  // empty: the writer generates one
 };
 
-// Stored value of voxel (i,j,k): unique per voxel, so a loaded voxel tells where it came from.
+// Stored value of voxel (i,j,k): unique per voxel (and, through valueOffset, per series), so a
+// loaded voxel tells where it came from.
 int syntheticValue(const SyntheticSeries& s, int i, int j, int k);
 // Inverts syntheticValue: {i, j, k}.
 glm::ivec3 syntheticIndex(const SyntheticSeries& s, int value);

@@ -30,3 +30,9 @@ easel_add_test(NAME easel_write_volume_tests
   SOURCES io_test_util.cpp write_volume_test.cpp
   LIBS ${VTK_LIBRARIES} ZLIB::ZLIB
   LABELS unit)
+
+# loadChannels(): NIfTI files written by writeVolume() assembled as one multi-channel volume.
+easel_add_test(NAME easel_load_channels_tests
+  SOURCES io_test_util.cpp load_channels_test.cpp
+  LIBS ZLIB::ZLIB
+  LABELS unit)

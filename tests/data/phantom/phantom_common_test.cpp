@@ -145,7 +145,7 @@ TEST_P(EveryPhantom, RejectsBadOptions) {
 
 INSTANTIATE_TEST_SUITE_P(Phantoms, EveryPhantom,
                          ::testing::Values("torso", "vessels", "partial-volume", "air-pockets",
-                                           "sinus"),
+                                           "sinus", "dual-energy"),
                          [](const auto& param) {
                            std::string n = param.param;
                            for (char& c : n)
@@ -160,6 +160,7 @@ TEST(PhantomDispatch, NamesAndFactoriesAgree) {
   EXPECT_TRUE(sameBytes(makePhantom("partial-volume", o), makePartialVolumePhantom(o)));
   EXPECT_TRUE(sameBytes(makePhantom("air-pockets", o), makeAirPocketPhantom(o)));
   EXPECT_TRUE(sameBytes(makePhantom("sinus", o), makeSinusPhantom(o)));
+  EXPECT_TRUE(sameBytes(makePhantom("dual-energy", o), makeDualEnergyPhantom(o)));
   for (const auto& name : phantomNames()) EXPECT_EQ(makePhantomTruth(name, o)->name(), name);
 }
 

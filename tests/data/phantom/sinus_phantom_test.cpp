@@ -154,7 +154,11 @@ TEST(SinusPhantom, IsKnownByName) {
     makePhantomTruth("sinuses", box(1.0));
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("sinus)"), std::string::npos) << e.what();
+    // The list of known phantoms names it.
+    const std::string m = e.what();
+    const auto known = m.find("(known: ");
+    ASSERT_NE(known, std::string::npos) << m;
+    EXPECT_NE(m.find("sinus", known), std::string::npos) << m;
   }
 }
 

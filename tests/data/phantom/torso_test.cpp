@@ -28,9 +28,10 @@ std::pair<double, double> huRange(Material m, bool contrast) {
     case Material::Lung: return {-900.0, -800.0};
     case Material::Blood: return contrast ? std::pair{250.0, 350.0} : std::pair{30.0, 60.0};
     case Material::Bone: return {700.0, 1200.0};
-    case Material::Vessel: break;
+    case Material::Vessel:
+    case Material::Iodine: break;
   }
-  return {1.0, -1.0};  // no torso point may be a vessel
+  return {1.0, -1.0};  // no torso point may be a vessel or iodine
 }
 
 TEST(TorsoPhantom, EveryPointsHuFitsItsMaterial) {

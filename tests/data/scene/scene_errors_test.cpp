@@ -81,7 +81,7 @@ std::vector<BadScene> cases() {
       {"VolumesNotArray", withSection("volumes", "{}"), "/volumes", "\"volumes\"",
        "expected an array, got an object"},
       {"VolumeBothFileAndPhantom", withVolume("{\"file\": \"a.nii\", " + phantom + "}"),
-       "/volumes/0", "a.nii", "has both 'file' and 'phantom'"},
+       "/volumes/0", "a.nii", "gives more than one of 'file', 'phantom' and 'channels'"},
       {"VolumeNeither", withVolume("{\"transfer_function\": \"ramp\"}"), "/volumes/0", "ramp",
        "needs 'file'"},
       {"VolumeNotObject", withVolume("\"a.nii\""), "/volumes/0", "a.nii",
@@ -90,7 +90,7 @@ std::vector<BadScene> cases() {
        "must not be empty"},
       {"UnknownPhantom", withVolume("{\"phantom\": \"torsoo\"}"), "/volumes/0/phantom", "torsoo",
        "unknown phantom 'torsoo' (did you mean 'torso'?) "
-       "(known: torso, vessels, partial-volume, air-pockets, sinus)"},
+       "(known: torso, vessels, partial-volume, air-pockets, sinus, dual-energy)"},
       {"PhantomOptionOnFile", withVolume("{\"file\": \"a.nii\",\n     \"dims\": [4, 4, 4]}"),
        "/volumes/0/dims", "dims", "'dims' applies only to phantoms"},
       {"SeriesOnPhantom", withVolume("{" + phantom + ",\n     \"series\": \"1.2\"}"),
