@@ -10,26 +10,6 @@
 
 namespace easel {
 
-namespace {
-
-// Stored range of channel c's finite values.
-ValueRange storedChannelRange(const Volume& v, int c) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  const auto& d = v.dims();
-  for (int k = 0; k < d[2]; ++k)
-    for (int j = 0; j < d[1]; ++j)
-      for (int i = 0; i < d[0]; ++i) {
-        const double s = v.stored(i, j, k, c);
-        if (!std::isfinite(s)) continue;
-        lo = std::min(lo, s);
-        hi = std::max(hi, s);
-      }
-  if (lo > hi) return {0.0, 0.0};
-  return {lo, hi};
-}
-
-}  // namespace
-
 std::uint64_t JointHistogram::total() const {
   return std::accumulate(counts.begin(), counts.end(), std::uint64_t{0});
 }
@@ -50,9 +30,9 @@ JointHistogram jointHistogram(const Volume& v, int cx, int cy, int binsX, int bi
   JointHistogram h;
   h.channelX = cx, h.channelY = cy;
   h.nameX = v.channelName(cx), h.nameY = v.channelName(cy);
-  h.x = chooseHistogramBins(storedChannelRange(v, cx), v.type(), v.slopeOf(cx), v.interceptOf(cx),
+  h.x = chooseHistogramBins(v.storedChannelRange(cx), v.type(), v.slopeOf(cx), v.interceptOf(cx),
                             binsX);
-  h.y = chooseHistogramBins(storedChannelRange(v, cy), v.type(), v.slopeOf(cy), v.interceptOf(cy),
+  h.y = chooseHistogramBins(v.storedChannelRange(cy), v.type(), v.slopeOf(cy), v.interceptOf(cy),
                             binsY);
   h.counts.assign(std::size_t(h.x.count) * std::size_t(h.y.count), 0);
   const auto& d = v.dims();

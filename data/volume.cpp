@@ -119,28 +119,48 @@ void Volume::setGeometry(glm::dvec3 spacing, glm::dvec3 origin, const glm::dmat3
   voxelToWorld[3] = glm::dvec4(origin, 1.0);
 }
 
-void Volume::computeStatistics() const {
+namespace {
+
+// The finite range and the non-finite count of `count` stored values from element `first`,
+// every `stride` elements.
+struct StoredScan {
   double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  std::size_t bad = 0;
-  const std::size_t n = voxelCount() * components_;
-  auto scan = [&](const auto* p) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double v = double(p[i]);
-      if (!std::isfinite(v)) { ++bad; continue; }
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
+  double hi = -std::numeric_limits<double>::infinity();
+  std::size_t nonFinite = 0;
+};
+
+template <class T>
+StoredScan scanStored(const T* p, std::size_t first, std::size_t stride, std::size_t count) {
+  StoredScan r;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double v = double(p[first + i * stride]);
+    if (!std::isfinite(v)) {
+      ++r.nonFinite;
+      continue;
     }
-  };
-  switch (type_) {
-    case VoxelType::U8: scan(as<std::uint8_t>()); break;
-    case VoxelType::I16: scan(as<std::int16_t>()); break;
-    case VoxelType::U16: scan(as<std::uint16_t>()); break;
-    case VoxelType::F32: scan(as<float>()); break;
+    r.lo = std::min(r.lo, v);
+    r.hi = std::max(r.hi, v);
   }
-  if (lo > hi) lo = hi = 0.0;  // all voxels non-finite (or none)
-  stored_ = {lo, hi};
-  nonFinite_ = bad;
+  return r;
+}
+
+StoredScan scanVolume(const Volume& v, std::size_t first, std::size_t stride, std::size_t count) {
+  switch (v.type()) {
+    case VoxelType::U8: return scanStored(v.as<std::uint8_t>(), first, stride, count);
+    case VoxelType::I16: return scanStored(v.as<std::int16_t>(), first, stride, count);
+    case VoxelType::U16: return scanStored(v.as<std::uint16_t>(), first, stride, count);
+    case VoxelType::F32: return scanStored(v.as<float>(), first, stride, count);
+  }
+  return {};
+}
+
+}  // namespace
+
+void Volume::computeStatistics() const {
+  const StoredScan r = scanVolume(*this, 0, 1, voxelCount() * std::size_t(components_));
+  // All voxels non-finite (or none): an empty range at 0.
+  stored_ = r.lo > r.hi ? ValueRange{0.0, 0.0} : ValueRange{r.lo, r.hi};
+  nonFinite_ = r.nonFinite;
   statsValid_ = true;
 }
 
@@ -150,30 +170,21 @@ std::string Volume::channelName(int c) const {
   return "channel " + std::to_string(c);
 }
 
-ValueRange Volume::channelRange(int c) const {
+
+ValueRange Volume::storedChannelRange(int c) const {
   if (c < 0 || c >= components_)
     throw Error("channel " + std::to_string(c) + " does not exist: the volume has " +
                 std::to_string(components_));
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  const std::size_t n = voxelCount(), stride = std::size_t(components_);
-  auto scan = [&](const auto* p) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double v = double(p[i * stride + std::size_t(c)]);
-      if (!std::isfinite(v)) continue;
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  };
-  switch (type_) {
-    case VoxelType::U8: scan(as<std::uint8_t>()); break;
-    case VoxelType::I16: scan(as<std::int16_t>()); break;
-    case VoxelType::U16: scan(as<std::uint16_t>()); break;
-    case VoxelType::F32: scan(as<float>()); break;
-  }
-  if (lo > hi) return {0.0, 0.0};
-  const double a = lo * slopeOf(c) + interceptOf(c), b = hi * slopeOf(c) + interceptOf(c);
+  const StoredScan r = scanVolume(*this, std::size_t(c), std::size_t(components_), voxelCount());
+  return r.lo > r.hi ? ValueRange{0.0, 0.0} : ValueRange{r.lo, r.hi};
+}
+
+ValueRange Volume::channelRange(int c) const {
+  const ValueRange s = storedChannelRange(c);
+  const double a = s.min * slopeOf(c) + interceptOf(c), b = s.max * slopeOf(c) + interceptOf(c);
   return {std::min(a, b), std::max(a, b)};
 }
+
 
 ValueRange Volume::storedRange() const {
   if (!statsValid_) computeStatistics();

@@ -107,11 +107,15 @@ class Volume {
   }
   // channels[c].name, or "channel c" for unnamed channels.
   std::string channelName(int c) const;
-  // Range of channel c's finite physical values (not cached: one pass over the voxels).
+  // Range of channel c's finite physical (stored) values; not cached: one pass over the voxels.
+  // Error for a channel that does not exist.
   ValueRange channelRange(int c) const;
+  ValueRange storedChannelRange(int c) const;
 
   // Range of finite stored values, and of physical values (after rescale). Computed on demand
-  // and cached; call invalidateStatistics() after editing voxels.
+  // and cached; call invalidateStatistics() after editing voxels. Of a multi-channel volume:
+  // over every channel's stored values, through channel 0's rescale (channelRange gives each
+  // channel's own).
   ValueRange storedRange() const;
   ValueRange valueRange() const;
   // Number of NaN/Inf voxels (F32 only). Renderers treat them as transparent.

@@ -129,16 +129,22 @@ Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust,
   f.scene = scene;
   f.entry = int(visible[0] - scene.volumes.data());
   f.volume = std::make_unique<Volume>(loadSceneVolume(*visible[0]));
-  f.transferFunction = resolveTransferFunction(scene, *visible[0], *f.volume);
-  if (adjust) adjust(f.transferFunction);
-  // Only the channels the function reads go on to the renderers (and their GPU memory).
-  const std::vector<int> which = drawnChannels(*visible[0], *f.volume, f.transferFunction);
-  for (int c : which) f.channels.push_back(f.volume->channelName(c));
-  if (f.volume->components() > 1) {
+  const VolumeEntry& entry = *visible[0];
+  // Only the channels the function reads go on to the renderers (and their GPU memory). The
+  // default function is 1D and derived from the values it draws, so its channel comes first.
+  const bool defaultFunction = entry.transferFunction.empty();
+  auto keep = [&](const TransferFunction& tf) {
+    const std::vector<int> which = drawnChannels(entry, *f.volume, tf);
+    for (int c : which) f.channels.push_back(f.volume->channelName(c));
     const bool all = int(which.size()) == f.volume->components() &&
                      std::is_sorted(which.begin(), which.end());
-    if (!all) f.volume = std::make_unique<Volume>(selectChannels(*f.volume, which));
-  }
+    if (f.volume->components() > 1 && !all)
+      f.volume = std::make_unique<Volume>(selectChannels(*f.volume, which));
+  };
+  if (defaultFunction) keep(TransferFunction());
+  f.transferFunction = resolveTransferFunction(scene, entry, *f.volume);
+  if (adjust) adjust(f.transferFunction);
+  if (!defaultFunction) keep(f.transferFunction);
   f.job.volume = f.volume.get();
   f.job.camera = scene.camera ? *scene.camera : defaultCamera(*f.volume);
   f.job.settings = scene.render;

@@ -46,9 +46,9 @@ struct ShaderKey {
   std::string name() const;  // "raycast-trilinear-shaded-skip"
   auto tie() const {
     return std::tie(kernel, shading, emptySpaceSkipping, opacityPerSample, tfSource,
-                    classification, tfUsesGradient, twoChannels, separateChannels, additive, widgetShapes, conditionRules,
-                    nmdChannels, deEmphasis, conditionProduct, boundaryFeatures, wideTent,
-                    wideFootprint4, shiftColour);
+                    classification, tfUsesGradient, twoChannels, separateChannels, additive,
+                    widgetShapes, conditionRules, nmdChannels, deEmphasis, conditionProduct,
+                    boundaryFeatures, wideTent, wideFootprint4, shiftColour);
   }
 };
 

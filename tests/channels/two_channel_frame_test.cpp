@@ -131,6 +131,17 @@ TEST(FrameChannels, AOneChannelFunctionDrawsOnlyItsChannel) {
   }
 }
 
+TEST(FrameChannels, TheDefaultFunctionIsDerivedFromTheChannelItDraws) {
+  const Volume pair = phantomPair();
+  Scene scene = dectScene(kOneChannelTf, {"140 kV"});
+  scene.volumes[0].transferFunction.clear();
+  Frame f = prepareFrame(scene);
+  EXPECT_EQ(f.channels, (std::vector<std::string>{"140 kV"}));
+  ASSERT_EQ(f.volume->components(), 1);
+  EXPECT_EQ(f.volume->valueRange().max, pair.channelRange(1).max);
+  EXPECT_EQ(f.transferFunction.name(), presetTransferFunction("ct-bone").name());  // air present
+}
+
 TEST(FrameChannels, ChannelMistakesSayWhatToChange) {
   // A function over two channels on a one-channel study.
   Scene torso = dectScene(kTwoChannelTf);

@@ -33,20 +33,6 @@ ChannelSource source(int code, const std::string& path, VoxelType type = VoxelTy
   return {codedVolume(code, type), "", path};
 }
 
-template <class F>
-std::string inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const Error& e) {
-    ADD_FAILURE() << "an Error that is not an InputError: " << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
-
 bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
 }
@@ -120,7 +106,7 @@ TEST(AssembleChannels, EveryGridDifferenceIsReportedInOneMessageNamingBothFiles)
   const glm::dmat3 rotated(glm::rotate(glm::dmat4(1.0), 0.1, glm::dvec3(0, 0, 1)));
   off.setGeometry({0.5, 0.75, 2.5}, {-10.0, 20.0, 31.0}, rotated);
   in[1].volume = off;
-  const std::string msg = inputErrorOf([&] { assembleChannels(in); });
+  const std::string msg = test::inputErrorMessageOf([&] { assembleChannels(in); });
   EXPECT_EQ(msg.rfind("/d/T2.nii.gz: not on the grid of '/d/T1.nii.gz': ", 0), 0u) << msg;
   EXPECT_TRUE(contains(msg, "dims 5x4x2 vs 5x4x3")) << msg;
   EXPECT_TRUE(contains(msg, "spacing (0.5, 0.75, 2.5) vs (0.5, 0.75, 2) mm")) << msg;
@@ -133,7 +119,7 @@ TEST(AssembleChannels, EachGridDifferenceAloneIsRefused) {
   const auto refused = [](auto change) {
     std::vector<ChannelSource> in{source(0, "/d/a.nrrd"), source(1, "/d/b.nrrd")};
     change(in[1].volume.voxelToWorld);
-    return inputErrorOf([&] { assembleChannels(in); });
+    return test::inputErrorMessageOf([&] { assembleChannels(in); });
   };
   EXPECT_TRUE(contains(refused([](glm::dmat4& m) { m[0] *= 1.001; }), "spacing"));
   EXPECT_TRUE(contains(refused([](glm::dmat4& m) { m[3].z += 2e-4; }), "origin"));
@@ -158,7 +144,7 @@ TEST(AssembleChannels, NamesComeFromFileStemsUnlessGiven) {
 
 TEST(AssembleChannels, DuplicateNamesAreRefusedNamingBothFiles) {
   std::vector<ChannelSource> in{source(0, "/a/T1.nii.gz"), source(1, "/b/T1.nrrd")};
-  const std::string msg = inputErrorOf([&] { assembleChannels(in); });
+  const std::string msg = test::inputErrorMessageOf([&] { assembleChannels(in); });
   EXPECT_EQ(msg,
             "/b/T1.nrrd: channel name 'T1' is also the name of '/a/T1.nii.gz'; channel names "
             "must be unique");
@@ -167,7 +153,7 @@ TEST(AssembleChannels, DuplicateNamesAreRefusedNamingBothFiles) {
 TEST(AssembleChannels, MultiComponentSourceIsRefusedNamingItsFile) {
   std::vector<ChannelSource> in{source(0, "/d/a.vti"),
                                 {Volume(kDims, VoxelType::U8, 3), "", "/d/rgb.vti"}};
-  const std::string msg = inputErrorOf([&] { assembleChannels(in); });
+  const std::string msg = test::inputErrorMessageOf([&] { assembleChannels(in); });
   EXPECT_EQ(msg.rfind("/d/rgb.vti: has 3 components per voxel", 0), 0u) << msg;
 }
 
@@ -254,18 +240,23 @@ TEST(ChannelIndex, AnExactNameWinsOverOneThatDiffersInCase) {
   const Volume v = assembleChannels(std::move(in));
   EXPECT_EQ(channelIndex(v, "T1", "x"), 1);
   EXPECT_EQ(channelIndex(v, "t1", "x"), 0);
-  EXPECT_TRUE(contains(inputErrorOf([&] { channelIndex(v, "T1 ", "x"); }), "no channel"));
+  EXPECT_TRUE(
+      contains(test::inputErrorMessageOf([&] { channelIndex(v, "T1 ", "x"); }), "no channel"));
   EXPECT_EQ(channelIndex(v, "1", "x"), 1);
 }
 
 TEST(ChannelIndex, UnknownNameOrIndexListsTheChannels) {
   const Volume v = threeChannels();
-  EXPECT_EQ(inputErrorOf([&] { channelIndex(v, "PD", "scene.json: /volumes/0/channel"); }),
-            "scene.json: /volumes/0/channel: no channel 'PD'; the volume has 3 channels: 0 'T1', "
-            "1 'T2', 2 'FLAIR'");
-  EXPECT_TRUE(contains(inputErrorOf([&] { channelIndex(v, "3", "w"); }), "no channel '3'"));
-  EXPECT_TRUE(contains(inputErrorOf([&] { channelIndex(v, "-1", "w"); }), "no channel '-1'"));
-  EXPECT_TRUE(contains(inputErrorOf([&] { channelIndex(v, "", "w"); }), "no channel ''"));
+  EXPECT_EQ(
+      test::inputErrorMessageOf([&] { channelIndex(v, "PD", "scene.json: /volumes/0/channel"); }),
+      "scene.json: /volumes/0/channel: no channel 'PD'; the volume has 3 channels: 0 'T1', "
+      "1 'T2', 2 'FLAIR'");
+  EXPECT_TRUE(
+      contains(test::inputErrorMessageOf([&] { channelIndex(v, "3", "w"); }), "no channel '3'"));
+  EXPECT_TRUE(
+      contains(test::inputErrorMessageOf([&] { channelIndex(v, "-1", "w"); }), "no channel '-1'"));
+  EXPECT_TRUE(
+      contains(test::inputErrorMessageOf([&] { channelIndex(v, "", "w"); }), "no channel ''"));
 }
 
 }  // namespace

@@ -17,4 +17,17 @@ inline std::string errorMessageOf(const std::function<void()>& f) {
   return "(no error)";
 }
 
+// The same for errors about a file, which must be easel::InputError (it carries the path):
+// another Error comes back prefixed "(not an InputError) ", so that comparisons fail.
+inline std::string inputErrorMessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const Error& e) {
+    return std::string("(not an InputError) ") + e.what();
+  }
+  return "(no error)";
+}
+
 }  // namespace easel::test

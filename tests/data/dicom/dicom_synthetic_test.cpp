@@ -11,6 +11,7 @@
 #include "data/error.h"
 #include "data/io/dicom_series.h"
 #include "tests/data/dicom/synthetic_series.h"
+#include "tests/support/error_message.h"
 
 namespace easel {
 namespace {
@@ -61,17 +62,6 @@ glm::dmat4 obliquePose() {
   return glm::rotate(m, std::numbers::pi / 6, glm::normalize(glm::dvec3(1.0, 2.0, 3.0)));
 }
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
-}
-
 TEST_F(DicomSynthetic, ObliqueSeriesPutsEveryVoxelWhereItWasWritten) {
   SyntheticSeries s;
   s.patientMatrix = obliquePose();
@@ -114,7 +104,7 @@ TEST_F(DicomSynthetic, MissingMiddleSliceIsRefusedNamingTheGap) {
   const auto files = test::writeSynthetic(dir, s);
   ASSERT_EQ(files.size(), 8u);
   fs::remove(files[3]);
-  const std::string msg = errorOf([&] { loadDicomSeries(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir); });
   EXPECT_NE(msg.find("missing"), std::string::npos) << msg;
   EXPECT_NE(msg.find("gap of 5 mm between 5 mm"), std::string::npos) << msg;
   EXPECT_NE(msg.find(files[2].filename().string()), std::string::npos) << msg;
@@ -132,7 +122,7 @@ TEST_F(DicomSynthetic, TwoInstancesAtOnePositionAreRefused) {
   const auto other = test::writeSynthetic(dir / "other", again);
   fs::copy_file(other[4], dir / other[4].filename());
   fs::remove_all(dir / "other");
-  const std::string msg = errorOf([&] { loadDicomSeries(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir); });
   EXPECT_NE(msg.find("duplicated slice positions"), std::string::npos) << msg;
   EXPECT_NE(msg.find(other[4].filename().string()), std::string::npos) << msg;
   EXPECT_NE(msg.find(files[4].filename().string()), std::string::npos) << msg;
@@ -188,26 +178,26 @@ TEST_F(DicomSynthetic, TwoSeriesInOneDirectory) {
   // A slice file stands for its series.
   expectGridMatches(loadDicomSeries(smallFiles[1]), small, 4);
 
-  const std::string msg = errorOf([&] { loadDicomSeries(dir, "1.2.3.999"); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir, "1.2.3.999"); });
   EXPECT_NE(msg.find("1.2.3.999"), std::string::npos) << msg;
   EXPECT_NE(msg.find(a.seriesUid), std::string::npos) << msg;
 }
 
 TEST_F(DicomSynthetic, EmptyDirectoryIsAnErrorNamingIt) {
-  const std::string msg = errorOf([&] { loadDicomSeries(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir); });
   EXPECT_NE(msg.find(dir.string()), std::string::npos) << msg;
   EXPECT_NE(msg.find("no DICOM"), std::string::npos) << msg;
   EXPECT_TRUE(listDicomSeries(dir).empty());
 }
 
 TEST_F(DicomSynthetic, MissingPathIsAnError) {
-  const std::string msg = errorOf([&] { loadDicomSeries(dir / "nowhere"); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir / "nowhere"); });
   EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
 }
 
 TEST_F(DicomSynthetic, DirectoryOfNonDicomFilesNamesThem) {
   std::ofstream(dir / "notes.txt") << "not an image\n";
-  const std::string msg = errorOf([&] { loadDicomSeries(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir); });
   EXPECT_NE(msg.find("notes.txt"), std::string::npos) << msg;
 }
 
@@ -240,7 +230,7 @@ TEST_F(DicomSynthetic, TruncatedHeaderInTheMiddleIsRefusedAsAGap) {
   SyntheticSeries s;
   const auto files = test::writeSynthetic(dir, s);
   fs::resize_file(files[4], 200);
-  const std::string msg = errorOf([&] { loadDicomSeries(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir); });
   EXPECT_NE(msg.find("missing"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not readable DICOM images: " + files[4].filename().string()),
             std::string::npos)

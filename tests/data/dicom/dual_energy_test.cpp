@@ -9,6 +9,7 @@
 #include "data/error.h"
 #include "data/io/dicom_dual_energy.h"
 #include "tests/data/dicom/synthetic_series.h"
+#include "tests/support/error_message.h"
 
 namespace easel {
 namespace {
@@ -51,17 +52,6 @@ std::string allWarnings(const Volume& v) {
   std::string s;
   for (const std::string& w : v.warnings) s += w + "\n";
   return s;
-}
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return {};
 }
 
 bool contains(const std::string& s, const std::string& part) {
@@ -161,7 +151,7 @@ TEST_F(DualEnergy, TwoPairsAreListedWithHowToChoose) {
   for (const auto& s : {low, high, low2, high2}) test::writeSynthetic(dir, s);
 
   EXPECT_EQ(findDualEnergyPairs(dir).size(), 2u);
-  const std::string msg = errorOf([&] { loadDualEnergyStudy(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir); });
   EXPECT_TRUE(contains(msg, "2 dual-energy pairs: 1) low " + low.seriesUid + " (80 kV) + high " +
                                 high.seriesUid + " (140 kV)"))
       << msg;
@@ -179,7 +169,7 @@ TEST_F(DualEnergy, DifferentFramesOfReferenceAreNoPair) {
   test::writeSynthetic(dir, low);
   test::writeSynthetic(dir, high);
   EXPECT_TRUE(findDualEnergyPairs(dir).empty());
-  const std::string msg = errorOf([&] { loadDualEnergyStudy(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir); });
   EXPECT_TRUE(contains(msg, dir.string() + ": no dual-energy pair")) << msg;
   EXPECT_TRUE(contains(msg, low.seriesUid + " \"80 kV\" (8 slices): 80 kV, frame of reference " +
                                 kFrame + ", study " + kStudy))
@@ -189,7 +179,7 @@ TEST_F(DualEnergy, DifferentFramesOfReferenceAreNoPair) {
       << msg;
   // Asked for by UID, the pair is refused saying what differs.
   const std::string asked =
-      errorOf([&] { loadDualEnergyStudy(dir, low.seriesUid, high.seriesUid); });
+      test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir, low.seriesUid, high.seriesUid); });
   EXPECT_TRUE(contains(asked, "different frames of reference (FrameOfReferenceUID " +
                                   std::string(kFrame) + " vs " + high.frameOfReferenceUid))
       << asked;
@@ -201,7 +191,8 @@ TEST_F(DualEnergy, SeriesOfDifferentStudiesAreRefusedByUid) {
   test::writeSynthetic(dir, low);
   test::writeSynthetic(dir, high);
   EXPECT_TRUE(findDualEnergyPairs(dir).empty());
-  const std::string msg = errorOf([&] { loadDualEnergyStudy(dir, low.seriesUid, high.seriesUid); });
+  const std::string msg =
+      test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir, low.seriesUid, high.seriesUid); });
   EXPECT_TRUE(contains(
       msg, "different studies (StudyInstanceUID " + std::string(kStudy) + " vs " + high.studyUid))
       << msg;
@@ -213,7 +204,8 @@ TEST_F(DualEnergy, ExplicitSeriesOnDifferentGridsAreRefusedNamingBoth) {
   high.patientMatrix = glm::translate(glm::dmat4(1.0), glm::dvec3(-12.0, 30.0, 90.0));
   test::writeSynthetic(dir, low);
   test::writeSynthetic(dir, high);
-  const std::string msg = errorOf([&] { loadDualEnergyStudy(dir, low.seriesUid, high.seriesUid); });
+  const std::string msg =
+      test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir, low.seriesUid, high.seriesUid); });
   EXPECT_TRUE(contains(msg, dir.string() + ": series " + high.seriesUid +
                                 " (140 kV): not on the grid of 'series " + low.seriesUid +
                                 " (80 kV)': "))
@@ -227,7 +219,8 @@ TEST_F(DualEnergy, EqualKvpIsNoPairAndRefusedByUid) {
   test::writeSynthetic(dir, a);
   test::writeSynthetic(dir, b);
   EXPECT_TRUE(findDualEnergyPairs(dir).empty());
-  const std::string msg = errorOf([&] { loadDualEnergyStudy(dir, a.seriesUid, b.seriesUid); });
+  const std::string msg =
+      test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir, a.seriesUid, b.seriesUid); });
   EXPECT_TRUE(contains(msg, "were both taken at 120 kV (KVP): not a dual-energy pair")) << msg;
 }
 
@@ -239,7 +232,7 @@ TEST_F(DualEnergy, MissingKvpPairsOnlyWhenGivenExplicitly) {
   for (const DicomSeriesInfo& s : listDicomSeries(dir))
     EXPECT_EQ(std::isnan(s.kvp), s.seriesUid == low.seriesUid) << s.seriesUid << " " << s.kvp;
   EXPECT_TRUE(findDualEnergyPairs(dir).empty());
-  const std::string msg = errorOf([&] { loadDualEnergyStudy(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir); });
   EXPECT_TRUE(contains(msg, low.seriesUid + " \"80 kV\" (8 slices): no KVP")) << msg;
 
   const Volume v = loadDualEnergyStudy(dir, low.seriesUid, high.seriesUid);
@@ -256,21 +249,23 @@ TEST_F(DualEnergy, UnknownOrHalfGivenUidsAreRefused) {
   test::writeSynthetic(dir, low);
   test::writeSynthetic(dir, high);
   const std::string unknown =
-      errorOf([&] { loadDualEnergyStudy(dir, "1.2.3.999", high.seriesUid); });
+      test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir, "1.2.3.999", high.seriesUid); });
   EXPECT_TRUE(contains(unknown,
                        "no series with SeriesInstanceUID 1.2.3.999 (given as the low kV "
                        "series); the directory holds: "))
       << unknown;
   EXPECT_TRUE(contains(unknown, low.seriesUid)) << unknown;
-  const std::string halfGiven = errorOf([&] { loadDualEnergyStudy(dir, low.seriesUid, ""); });
+  const std::string halfGiven =
+      test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir, low.seriesUid, ""); });
   EXPECT_TRUE(contains(halfGiven, "or neither; got only the low one, " + low.seriesUid))
       << halfGiven;
-  const std::string same = errorOf([&] { loadDualEnergyStudy(dir, low.seriesUid, low.seriesUid); });
+  const std::string same =
+      test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir, low.seriesUid, low.seriesUid); });
   EXPECT_TRUE(contains(same, "given as both the low and the high kV series")) << same;
 }
 
 TEST_F(DualEnergy, EmptyDirectoryIsAnErrorNamingIt) {
-  const std::string msg = errorOf([&] { loadDualEnergyStudy(dir); });
+  const std::string msg = test::inputErrorMessageOf([&] { loadDualEnergyStudy(dir); });
   EXPECT_EQ(msg, dir.string() + ": no DICOM image series, so no dual-energy pair");
 }
 
