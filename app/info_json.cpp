@@ -61,10 +61,10 @@ std::string infoJson(const Volume& v, const std::vector<DicomSeriesInfo>& series
     j["channels"] = channels;
   }
   if (joint) {
-    auto axis = [](const HistogramBins& b, int channel, const std::string& name) {
+    auto axis = [](const HistogramBins& bins, int channel, const std::string& name) {
       Json edges = Json::array();
-      for (int i = 0; i <= b.count; ++i) edges.push_back(b.lo + i * b.width);
-      return Json{{"channel", channel}, {"name", name}, {"bins", b.count}, {"edges", edges}};
+      for (int i = 0; i <= bins.count; ++i) edges.push_back(bins.lo + i * bins.width);
+      return Json{{"channel", channel}, {"name", name}, {"bins", bins.count}, {"edges", edges}};
     };
     // counts[iy][ix]: rows along y.
     Json rows = Json::array();

@@ -20,13 +20,14 @@ TexelFormat texelFormat(VoxelType t, int channels) {
   // 8-bit data goes up as R16: llvmpipe filters R8 with 8-bit weights (trilinear error 5.6e-3 of
   // the range measured by tests/raycast/probe_test.cpp, against < 1e-4 for R16).
   const bool rg = channels == 2;
+  // GL's enumerants are ints in its headers: each choice is made a GLenum before it is picked.
+  auto pick = [rg](GLenum two, GLenum one) { return rg ? two : one; };
+  const GLenum format = pick(GL_RG, GL_RED);
   switch (t) {
-    case VoxelType::U8: return {rg ? GL_RG16 : GL_R16, rg ? GL_RG : GL_RED, GL_UNSIGNED_SHORT, 255.0};
-    case VoxelType::U16:
-      return {rg ? GL_RG16 : GL_R16, rg ? GL_RG : GL_RED, GL_UNSIGNED_SHORT, 65535.0};
-    case VoxelType::I16:
-      return {rg ? GL_RG16_SNORM : GL_R16_SNORM, rg ? GL_RG : GL_RED, GL_SHORT, 32767.0};
-    case VoxelType::F32: return {rg ? GL_RG32F : GL_R32F, rg ? GL_RG : GL_RED, GL_FLOAT, 1.0};
+    case VoxelType::U8: return {pick(GL_RG16, GL_R16), format, GL_UNSIGNED_SHORT, 255.0};
+    case VoxelType::U16: return {pick(GL_RG16, GL_R16), format, GL_UNSIGNED_SHORT, 65535.0};
+    case VoxelType::I16: return {pick(GL_RG16_SNORM, GL_R16_SNORM), format, GL_SHORT, 32767.0};
+    case VoxelType::F32: return {pick(GL_RG32F, GL_R32F), format, GL_FLOAT, 1.0};
   }
   throw Error("unsupported voxel type");
 }

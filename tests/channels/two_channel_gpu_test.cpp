@@ -160,8 +160,8 @@ INSTANTIATE_TEST_SUITE_P(DualEnergy, DectGoldens,
                                            DectGolden{"dect-2d", kTwoD, Reconstruction::Standard},
                                            DectGolden{"dect-2d-boundary-aware", kTwoD,
                                                       Reconstruction::BoundaryAware}),
-                         [](const auto& info) {
-                           std::string n = info.param.name;
+                         [](const auto& param) {
+                           std::string n = param.param.name;
                            for (char& ch : n)
                              if (ch == '-') ch = '_';
                            return n;
