@@ -13,6 +13,7 @@ option(EASEL_BUILD_BENCH "Build benchmarks" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(EaselDependencies)
 include(EaselWarnings)
+include(EaselSanitizers)
 
 # Every library includes from the repository root: #include "data/volume.h".
 set(EASEL_ROOT ${CMAKE_SOURCE_DIR})

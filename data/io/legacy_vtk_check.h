@@ -8,4 +8,9 @@ namespace easel::io {
 
 void validateLegacyStructuredPoints(const std::filesystem::path& path);
 
+// The geometry of a legacy VTK POLYDATA file (POINTS and the cell sections, legacy and VTK 5
+// layouts): every declared value present and every cell indexing a point the file has, since
+// vtkPolyDataReader 9.1 crashes on a cell section cut short. InputError naming the file.
+void validateLegacyPolyData(const std::filesystem::path& path);
+
 }  // namespace easel::io

@@ -21,6 +21,7 @@
 #include "data/error.h"
 #include "data/io/file_checks.h"
 #include "data/io/load_volume.h"
+#include "data/io/legacy_vtk_check.h"
 #include "data/io/mesh_file_checks.h"
 #include "data/io/vtk_messages.h"
 
@@ -69,7 +70,9 @@ Mesh loadMesh(const fs::path& path) {
   io::requireReadableFile(path, "mesh file");
   if (ext == ".stl") io::validateStl(path);
   if (ext == ".ply") io::validatePly(path);
+  if (ext == ".obj") io::validateObj(path);
   if (ext == ".vtp") io::requireCompleteVtkXml(path);
+  if (ext == ".vtk") io::validateLegacyPolyData(path);
 
   io::VtkMessages messages;
   messages.watch(reader);
@@ -88,6 +91,22 @@ Mesh loadMesh(const fs::path& path) {
   const vtkIdType nPoints = poly->GetNumberOfPoints();
   if (nPoints > vtkIdType(std::numeric_limits<std::uint32_t>::max()))
     throw InputError(path.string(), "has " + std::to_string(nPoints) + " points, above the 2^32 index limit");
+
+  // Every cell must index a point the mesh has: vtkOBJReader 9.1 keeps faces whose vertices
+  // were never read (found by tests/fuzz/fuzz_mesh_file.cpp), and the renderer would read past
+  // its vertex buffer.
+  vtkNew<vtkIdList> cell;
+  for (auto [cells, what] : {std::pair{poly->GetPolys(), "face"}, std::pair{poly->GetStrips(), "strip"},
+                             std::pair{poly->GetLines(), "line"}}) {
+    vtkIdType index = 0;
+    for (cells->InitTraversal(); cells->GetNextCell(cell); ++index)
+      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+        if (cell->GetId(k) < 0 || cell->GetId(k) >= nPoints)
+          throw InputError(path.string(), std::string(what) + " " + std::to_string(index) +
+                                              " uses vertex " + std::to_string(cell->GetId(k)) +
+                                              " of " + std::to_string(nPoints) +
+                                              " (a vertex line missing or unreadable?)");
+  }
 
   // Only polygons and strips go through the triangle filter; it keeps the point list, so the
   // triangles index the same points as the file's lines.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -112,6 +113,14 @@ void validatePly(const fs::path& path) {
   if (dataStart == std::string::npos) fail("nothing after 'end_header' (truncated?)");
   ++dataStart;
 
+  // The header is ASCII text: vtkPLYReader crashes on a NUL or other control bytes in it
+  // (found by tests/fuzz/fuzz_mesh_file.cpp).
+  for (std::size_t i = 0; i < headerEnd; ++i) {
+    const unsigned char c = static_cast<unsigned char>(data[i]);
+    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c >= 0x7f)
+      fail("the header holds a byte that is not ASCII text (offset " + std::to_string(i) +
+           "; corrupt file?)");
+  }
   std::istringstream header(data.substr(0, headerEnd));
   std::string line, format;
   std::vector<PlyElement> elements;
@@ -170,6 +179,15 @@ void validatePly(const fs::path& path) {
     }
   }
   if (!haveXyz) fail("no 'vertex' element with x, y and z properties");
+  // vtkPLYReader reads a face's corners from a list named vertex_indices (or vertex_index) and
+  // crashes when the element has none (found by tests/fuzz/fuzz_mesh_file.cpp).
+  for (const PlyElement& e : elements) {
+    if (e.name != "face") continue;
+    bool corners = false;
+    for (const PlyProperty& p : e.props)
+      corners = corners || (p.countSize > 0 && (p.name == "vertex_indices" || p.name == "vertex_index"));
+    if (!corners) fail("element 'face' has no 'vertex_indices' list");
+  }
 
   // Walk the data.
   std::size_t pos = dataStart;
@@ -178,20 +196,53 @@ void validatePly(const fs::path& path) {
     fail("data ends inside element '" + e.name + "' record " + std::to_string(record) + " of " +
          std::to_string(e.count) + " (truncated?)");
   };
+  // ASCII records are one line each, as VTK's PLY code reads them (a record spread over lines,
+  // or a token that is not a number, made vtkPLYReader 9.1 free memory it never allocated:
+  // found by tests/fuzz/fuzz_mesh_file.cpp).
+  std::vector<double> tokens;
+  std::size_t next = 0;
+  auto readRecord = [&](const PlyElement& e, std::uint64_t r) {
+    std::string recordLine;
+    do {
+      if (!std::getline(text, recordLine)) truncated(e, r);
+      if (!recordLine.empty() && recordLine.back() == '\r') recordLine.pop_back();
+    } while (recordLine.find_first_not_of(" \t") == std::string::npos);
+    // VTK splits a record at spaces and tabs only: any other control character (a vertical
+    // tab) would end up inside a number.
+    for (char c : recordLine)
+      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f)
+        fail("element '" + e.name + "' record " + std::to_string(r) +
+             " holds a control character (corrupt file?)");
+    tokens.clear();
+    next = 0;
+    std::istringstream words(recordLine);
+    for (std::string t; words >> t;) {
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (end != t.c_str() + t.size())
+        fail("element '" + e.name + "' record " + std::to_string(r) + ": '" + t.substr(0, 20) +
+             "' is not a number");
+      tokens.push_back(v);
+    }
+  };
+  auto token = [&](const PlyElement& e, std::uint64_t r) {
+    if (next >= tokens.size())
+      fail("element '" + e.name + "' record " + std::to_string(r) + " has too few values on its line");
+    return tokens[next++];
+  };
   for (const PlyElement& e : elements) {
     const bool isFace = e.name == "face";
     for (std::uint64_t r = 0; r < e.count; ++r) {
+      if (ascii) readRecord(e, r);
       for (const PlyProperty& p : e.props) {
         const bool indices = isFace && (p.name == "vertex_indices" || p.name == "vertex_index");
         if (ascii) {
-          double v = 0;
-          if (!(text >> v)) truncated(e, r);
+          const double v = token(e, r);
           if (p.countSize == 0) continue;
           if (v < 0 || v > kMaxPolygonVertices || v != double((long long)v))
             fail("list length " + std::to_string(v) + " in element '" + e.name + "' is not valid");
           for (long long k = 0; k < (long long)v; ++k) {
-            double item = 0;
-            if (!(text >> item)) truncated(e, r);
+            const double item = token(e, r);
             if (indices && (item < 0 || item >= double(vertexCount)))
               fail("face " + std::to_string(r) + " uses vertex " + std::to_string((long long)item) + " of " +
                    std::to_string(vertexCount));
@@ -219,6 +270,9 @@ void validatePly(const fs::path& path) {
         }
         pos += std::size_t(n) * std::size_t(p.size);
       }
+      if (ascii && next != tokens.size())
+        fail("element '" + e.name + "' record " + std::to_string(r) + " has " +
+             std::to_string(tokens.size() - next) + " values more than its properties");
     }
   }
 }

@@ -101,7 +101,10 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
   for (const char* key : {"binarydatabyteordermsb", "elementbyteordermsb"})
     if (const std::string* b = get(key)) h.bigEndian = lower(*b) == "true";
   if (const std::string* cs = get("compresseddatasize")) {
-    if (parseNumbers(*cs, nums) && nums.size() == 1) h.compressedSize = (long long)nums[0];
+    if (!parseNumbers(*cs, nums) || nums.size() != 1 || !(nums[0] >= 0.0 && nums[0] <= 1e15) ||
+        nums[0] != std::floor(nums[0]))
+      fail("CompressedDataSize = " + *cs + " is not a byte count");
+    h.compressedSize = (long long)nums[0];
   }
   if (const std::string* b = get("binarydata"); b && lower(*b) != "true")
     fail("ASCII MetaImage data (BinaryData = False) is not supported");

@@ -12,6 +12,7 @@
 
 #include "data/error.h"
 #include "data/io/file_checks.h"
+#include "data/io/nifti_header_check.h"
 #include "data/io/nifti_geometry.h"
 #include "data/io/nifti_header_fields.h"
 #include "data/io/volume_formats.h"
@@ -52,6 +53,7 @@ Volume readNifti(const fs::path& path) {
   if (!compressed && fileSize < 348)
     throw InputError(path.string(), "is " + std::to_string(fileSize) +
                                         " bytes, shorter than a NIfTI-1 header (348 bytes): truncated");
+  validateNiftiHeader(path, fileSize, compressed);
 
   VtkMessages messages;
   vtkNew<vtkNIFTIImageReader> reader;

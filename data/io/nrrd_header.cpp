@@ -122,6 +122,9 @@ NrrdHeader parseNrrdHeader(const std::string& text, const fs::path& file) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) { terminated = true; break; }
+    // vtkNrrdReader 9.1 loops forever on a NUL inside the header (tests/fuzz found it).
+    if (line.find('\0') != std::string::npos)
+      fail("line " + std::to_string(lineNo) + " holds a NUL byte: the header is not text (corrupt file?)");
     if (line[0] == '#') continue;
     if (line.find(":=") != std::string::npos) continue;  // key/value pairs carry no layout
     const std::size_t colon = line.find(": ");
@@ -163,6 +166,8 @@ NrrdHeader parseNrrdHeader(const std::string& text, const fs::path& file) {
   double dimValue = 0;
   if (!parseDouble(dimText, dimValue) || dimValue != std::floor(dimValue))
     fail("'dimension: " + dimText + "' is not an integer");
+  if (dimValue < 1 || dimValue > 16)  // checked before the conversion, which would overflow
+    fail("dimension " + dimText + " is not supported (2, 3 or 4 with a vector axis)");
   const int dim = int(dimValue);
   if (dim < 2 || dim > 4) fail("dimension " + dimText + " is not supported (2, 3 or 4 with a vector axis)");
 

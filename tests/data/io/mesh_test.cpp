@@ -147,6 +147,47 @@ TEST(IoMesh, Errors) {
   img.values = codedVoxels<float>(img.dims);
   writeLegacyImage(dir / "volume.vtk", img, true);
   expectError(dir / "volume.vtk", "not a legacy VTK POLYDATA");
+
+  // Cell sections cut short or pointing past the points: vtkPolyDataReader 9.1 dereferences a
+  // null pointer on the first (found by tests/fuzz/fuzz_mesh_file.cpp).
+  const std::string head =
+      "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+      "0 0 0 1 0 0 0 1 0\n";
+  writeBytes(dir / "cut.vtk", head + "POLYGONS 1 2\n");
+  expectError(dir / "cut.vtk", "POLYGONS: cell 0 of 1 is missing or overruns");
+  writeBytes(dir / "far.vtk", head + "POLYGONS 1 4\n3 0 1 7\n");
+  expectError(dir / "far.vtk", "indexes point 7 of 3");
+  writeBytes(dir / "few.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
+                              "POINTS 3 float\n0 0 0 1 0\n");
+  expectError(dir / "few.vtk", "POINTS declares 9 values; found 5");
+  writeBytes(dir / "v5.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
+                             "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
+                             "OFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1\n");
+  expectError(dir / "v5.vtk", "POLYGONS CONNECTIVITY declares 3 values; found 2");
+  // vtkOBJReader keeps a face whose vertex was never read (found by fuzz_mesh_file.cpp).
+  writeBytes(dir / "face.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n");
+  expectError(dir / "face.obj", "OBJ line 3: '3' names a vertex");
+  writeBytes(dir / "texture.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2/3 3\n");
+  expectError(dir / "texture.obj", "0 texture coordinates");
+  // An ASCII PLY record is one line of numbers (vtkPLYReader freed memory it never allocated
+  // on one spread over lines; found by fuzz_mesh_file.cpp).
+  const std::string plyHead =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  writeBytes(dir / "split.ply", plyHead + "0 0\n0 1 0 0\n0 1 0\n3 0 1 2\n");
+  expectError(dir / "split.ply", "record 0 has too few values on its line");
+  writeBytes(dir / "word.ply", plyHead + "0 0 0\n1 0 0\n0 1 0\n3 0 1t 2\n");
+  expectError(dir / "word.ply", "'1t' is not a number");
+  writeBytes(dir / "vtab.ply", plyHead + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\v\n");
+  expectError(dir / "vtab.ply", "holds a control character");
+  std::string misnamed = plyHead;
+  misnamed.replace(misnamed.find("vertex_indices"), 14, "veptex_indices");
+  writeBytes(dir / "misnamed.ply", misnamed + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expectError(dir / "misnamed.ply", "element 'face' has no 'vertex_indices' list");
+  std::string binaryHeader = plyHead;
+  binaryHeader[plyHead.find("face")] = '\xc0';
+  writeBytes(dir / "byte.ply", binaryHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expectError(dir / "byte.ply", "not ASCII text");
 }
 
 TEST(IoMesh, TruncatedFilesAreErrors) {

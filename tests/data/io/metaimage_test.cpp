@@ -113,4 +113,19 @@ TEST(IoMetaImageHeader, OrientationCodeOfIdentityIsRai) {
 }
 
 }  // namespace
+// Found by tests/fuzz/fuzz_volume_headers.cpp: a byte count beyond long long was converted
+// without a check (undefined behaviour).
+TEST(IoMetaImageHeader, AbsurdCompressedDataSizeIsRefused) {
+  const std::string text = "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
+                           "CompressedData = True\nCompressedDataSize = 1e300\nElementDataFile = LOCAL\n";
+  try {
+    io::parseMetaImageHeader(text, "mem.mha");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("CompressedDataSize = 1e300 is not a byte count"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace easel::test

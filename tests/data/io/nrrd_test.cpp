@@ -191,5 +191,27 @@ TEST(IoNrrdHeader, ParsesWithoutVtk) {
   EXPECT_TRUE(matricesNear(h.voxelToWorld, affine(glm::dmat3(glm::dvec3(-2, 0, 0), glm::dvec3(0, -3, 0), glm::dvec3(0, 0, 4)), {-1, -2, 3}), 0));
 }
 
+// Found by tests/fuzz/fuzz_volume_headers.cpp and fuzz_volume_file.cpp: a dimension beyond int
+// (undefined behaviour when converted), and a NUL inside the header, on which vtkNrrdReader 9.1
+// never returns.
+TEST(IoNrrdHeader, AbsurdDimensionAndANulByteAreRefused) {
+  const std::string good = "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nendian: little\n"
+                           "encoding: raw\n\n";
+  auto refused = [](const std::string& text, const std::string& part) {
+    try {
+      io::parseNrrdHeader(text, "mem.nrrd");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  std::string huge = good;
+  huge.replace(huge.find("dimension: 3"), 12, "dimension: 1e58");
+  refused(huge, "dimension 1e58 is not supported");
+  std::string nul = good;
+  nul.insert(nul.find("endian"), std::string("sp\0e: x\n", 9));
+  refused(nul, "holds a NUL byte");
+}
+
 }  // namespace
 }  // namespace easel::test

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "data/error.h"
 #include "data/io/load_volume.h"
 #include "tests/data/io/io_test_util.h"
@@ -201,6 +203,40 @@ TEST(IoVolumeErrors, AbsurdNiftiDimensions) {
   s.dims = {4, -3, 2};
   writeBytes(dir / "negative.nii", niftiBytes(s));
   EXPECT_THROW(loadVolume(dir / "negative.nii"), InputError);
+}
+
+// Found by tests/fuzz/fuzz_volume_file.cpp: vtkNIFTIImageReader 9.1 crashes on a wild
+// vox_offset or datatype, so Easel checks the header first (data/io/nifti_header_check.h).
+TEST(IoVolumeErrors, NiftiHeaderFieldsVtkWouldCrashOn) {
+  TempDir dir;
+  NiftiSpec s;
+  s.dims = {4, 3, 2};
+  s.sformCode = 1;
+  s.srow[0][0] = s.srow[1][1] = s.srow[2][2] = 1.0f;
+  s.voxels = std::string(24 * 4, '\0');  // float32
+  std::string bytes = niftiBytes(s);
+  auto refused = [&](const std::string& name, const std::string& file, const std::string& part) {
+    writeBytes(dir / name, file);
+    try {
+      loadVolume(dir / name);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << name << ": " << e.what();
+    }
+  };
+  std::string far = bytes;
+  const float offset = 2.7e20f;
+  std::memcpy(far.data() + 108, &offset, 4);
+  refused("far.nii", far, "vox_offset");
+  refused("far.nii.gz", gzipBytes(far), "is absurd");
+  std::string type = bytes;
+  const std::int16_t datatype = 8242;
+  std::memcpy(type.data() + 70, &datatype, 2);
+  refused("type.nii", type, "datatype 8242 is unknown");
+  std::string magic = bytes;
+  magic[346] = '0';
+  refused("magic.nii", magic, "magic is 'n+0'");
+  EXPECT_NO_THROW(loadVolume((writeBytes(dir / "good.nii", bytes), dir / "good.nii")));
 }
 
 TEST(IoVolumeErrors, AbsurdLegacyDimensions) {

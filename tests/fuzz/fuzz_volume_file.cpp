@@ -1,0 +1,23 @@
+// Whole volume files through loadVolume (data/io/load_volume.cpp): Easel's checks in front of
+// each VTK reader, the reader, and the conversion. The first byte picks the format; the rest is
+// the file. A volume that loads must be what it says: positive dimensions and exactly the bytes
+// its dimensions, type and channels need.
+#include "data/io/load_volume.h"
+#include "tests/fuzz/fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace easel;
+  if (size == 0) return 0;
+  static const char* const kExtensions[] = {".nii", ".nrrd", ".mha", ".vtk", ".vti", ".dcm"};
+  const std::string ext = kExtensions[data[0] % (sizeof kExtensions / sizeof *kExtensions)];
+  const auto path = fuzz::writeScratch(data + 1, size - 1, ext);
+  try {
+    const Volume v = loadVolume(path);
+    for (int d : v.dims()) fuzz::require(d > 0, "positive dimensions");
+    fuzz::require(
+        v.byteSize() == v.voxelCount() * std::size_t(v.components()) * voxelTypeSize(v.type()),
+        "the voxel buffer matches the dimensions");
+  } catch (const Error&) {
+  }
+  return 0;
+}

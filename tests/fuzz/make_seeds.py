@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Writes the fuzz targets' seed inputs into tests/fuzz/seeds/<target>/ (committed; rerun after
+changing a format). Seeds are small valid inputs of each format, so that libFuzzer starts from
+inputs that get past the first checks. Targets whose first byte picks a format get it prepended
+(see each fuzz_*.cpp). Crash reproducers found by scripts/fuzz.sh go into the same folders, named
+crash-*, and stay there as regression inputs. Plain Python: no packages needed."""
+import pathlib
+import shutil
+import struct
+
+root = pathlib.Path(__file__).resolve().parent
+repo = root.parent.parent
+seeds = root / "seeds"
+
+
+def put(target, name, data):
+    d = seeds / target
+    d.mkdir(parents=True, exist_ok=True)
+    (d / name).write_bytes(data if isinstance(data, bytes) else data.encode())
+
+
+def copy(target, files):
+    for f in files:
+        put(target, f.name, f.read_bytes())
+
+
+# Scenes and transfer functions: the repository's own, small ones.
+copy("scene", [repo / "scenes" / n for n in
+               ["phantom-torso.json", "air-pockets.json", "dect-phantom-2d.json",
+                "stroke-t2-flair.json", "phantom-vessels-shifted.json", "fused-phantoms.json"]])
+copy("transfer_function", sorted((repo / "scenes" / "tf").glob("*.json"))[:8] +
+     sorted((repo / "tf" / "presets").glob("*.json"))[:4])
+
+# Imported formats: the first byte's low bit picks Slicer (1) or ParaView (0).
+put("tf_import", "paraview.json", b"\0" + b'[{"Name": "m", "ColorSpace": "RGB", '
+    b'"RGBPoints": [-1000, 0, 0, 0, 0, 1, 0.5, 0.2, 1000, 1, 1, 1], '
+    b'"Points": [-1000, 0, 0.5, 0, 1000, 1, 0.5, 0]}]')
+put("tf_import", "slicer.vp", b"\1" + b"1\n1\n0.9\n0.1\n0.2\n10\n"
+    b"4 -1000 0 1000 0.8\n4 0 1 255 1\n8 -1000 0 0 0 1000 1 1 1\n")
+
+# Rule expressions.
+for i, rule in enumerate(["air near blood", "bone inside soft-tissue",
+                          "contrast near bone > 0.2 and not near air",
+                          "lung near (blood or contrast) < 0.5", "'My Label' near air"]):
+    put("spatial_rule", f"rule{i}.txt", rule)
+
+# Headers: the first byte's low bit picks MetaImage (1) or NRRD (0).
+nrrd = ("NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nspace: left-posterior-superior\n"
+        "space directions: (1,0,0) (0,1,0) (0,0,2)\nspace origin: (0,0,0)\nendian: little\n"
+        "encoding: raw\ndata file: x.raw\n")
+mha = ("ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\n"
+       "ElementSpacing = 1 1 2\nOffset = 0 0 0\nTransformMatrix = 1 0 0 0 1 0 0 0 1\n"
+       "ElementDataFile = x.raw\n")
+put("volume_headers", "header.nhdr", b"\0" + nrrd.encode())
+put("volume_headers", "header.mhd", b"\1" + mha.encode())
+
+# Whole volume files: the first byte picks .nii .nrrd .mha .vtk .vti .dcm (0..5).
+voxels = struct.pack("<24h", *range(24))
+nifti = bytearray(352)
+struct.pack_into("<i", nifti, 0, 348)
+struct.pack_into("<8h", nifti, 40, 3, 4, 3, 2, 1, 1, 1, 1)  # dim
+struct.pack_into("<hh", nifti, 70, 4, 16)                   # datatype int16, bitpix
+struct.pack_into("<8f", nifti, 76, 1, 1, 1, 2, 0, 0, 0, 0)  # pixdim
+struct.pack_into("<f", nifti, 108, 352.0)                   # vox_offset
+struct.pack_into("<ff", nifti, 112, 1.0, 0.0)               # scl_slope, scl_inter
+struct.pack_into("<hh", nifti, 252, 0, 1)                   # qform_code 0, sform_code 1
+struct.pack_into("<12f", nifti, 280, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2, 0)  # srow_x/y/z
+nifti[344:348] = b"n+1\0"
+put("volume_file", "tiny.nii", b"\0" + bytes(nifti) + voxels)
+put("volume_file", "tiny.nrrd", b"\1" + nrrd.replace("data file: x.raw\n", "").encode()
+    + b"\n" + voxels)
+put("volume_file", "tiny.mha", b"\2" + mha.replace("x.raw", "LOCAL").encode() + voxels)
+vtk_legacy = ("# vtk DataFile Version 3.0\ntiny\nBINARY\nDATASET STRUCTURED_POINTS\n"
+              "DIMENSIONS 4 3 2\nSPACING 1 1 2\nORIGIN 0 0 0\nPOINT_DATA 24\n"
+              "SCALARS v short 1\nLOOKUP_TABLE default\n")
+put("volume_file", "tiny.vtk", b"\3" + vtk_legacy.encode() + struct.pack(">24h", *range(24)))
+vti = ('<?xml version="1.0"?>\n<VTKFile type="ImageData" version="0.1" byte_order="LittleEndian">'
+       '<ImageData WholeExtent="0 3 0 2 0 1" Origin="0 0 0" Spacing="1 1 2">'
+       '<Piece Extent="0 3 0 2 0 1"><PointData Scalars="v">'
+       '<DataArray type="Int16" Name="v" format="ascii">'
+       + " ".join(str(i) for i in range(24)) + "</DataArray></PointData></Piece></ImageData>"
+       "</VTKFile>\n")
+put("volume_file", "tiny.vti", b"\4" + vti.encode())
+
+# Meshes: the first byte picks .stl .ply .obj .vtk .vtp (0..4).
+put("mesh_file", "tri.stl", b"\0" + b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+    b"vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n")
+put("mesh_file", "tri.ply", b"\1" + b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+    b"property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+    b"end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+put("mesh_file", "tri.obj", b"\2" + b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1 2 3\n")
+put("mesh_file", "tri.vtk", b"\3" + b"# vtk DataFile Version 3.0\ntri\nASCII\nDATASET POLYDATA\n"
+    b"POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\nLINES 1 3\n2 0 2\n")
+put("mesh_file", "tri.vtp", b"\4" + b'<?xml version="1.0"?>\n<VTKFile type="PolyData" '
+    b'version="0.1" byte_order="LittleEndian"><PolyData><Piece NumberOfPoints="3" '
+    b'NumberOfPolys="1"><Points><DataArray type="Float32" NumberOfComponents="3" '
+    b'format="ascii">0 0 0 1 0 0 0 1 0</DataArray></Points><Polys><DataArray type="Int32" '
+    b'Name="connectivity" format="ascii">0 1 2</DataArray><DataArray type="Int32" '
+    b'Name="offsets" format="ascii">3</DataArray></Polys></Piece></PolyData></VTKFile>\n')
+print("seeds written to", seeds)
