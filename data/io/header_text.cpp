@@ -45,4 +45,10 @@ bool parseNumbers(const std::string& s, std::vector<double>& out) {
   return true;
 }
 
+bool holdsControlCharacter(const std::string& line) {
+  for (char c : line)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) return true;
+  return false;
+}
+
 }  // namespace easel::io

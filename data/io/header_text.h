@@ -12,5 +12,8 @@ std::vector<std::string> words(const std::string& s);
 bool parseDouble(const std::string& s, double& out);
 // Whitespace-separated numbers; false if any word is not entirely a number.
 bool parseNumbers(const std::string& s, std::vector<double>& out);
+// Whether a line holds a control character other than a tab (a NUL, a vertical tab, DEL): text
+// formats whose readers split at spaces and tabs only cannot hold one.
+bool holdsControlCharacter(const std::string& line);
 
 }  // namespace easel::io

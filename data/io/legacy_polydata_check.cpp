@@ -15,12 +15,6 @@ namespace easel::io {
 
 namespace {
 
-bool isNumber(const std::string& token) {
-  char* end = nullptr;
-  std::strtod(token.c_str(), &end);
-  return !token.empty() && end == token.c_str() + token.size();
-}
-
 int typeSize(const std::string& t) {
   const std::string l = lower(t);
   if (l == "unsigned_char" || l == "char" || l == "signed_char" || l == "bit") return 1;
@@ -121,7 +115,8 @@ class PolyDataCheck {
     }
     for (long long i = 0; i < count; ++i) {
       std::string token;
-      if (!(in_ >> token) || !isNumber(token))
+      double value = 0.0;
+      if (!(in_ >> token) || !parseDouble(token, value))
         fail(what + " declares " + std::to_string(count) + " values; found " + std::to_string(i));
     }
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "data/error.h"
+#include "data/io/header_text.h"
 
 namespace easel::io {
 
@@ -209,9 +210,8 @@ void validatePly(const fs::path& path) {
     } while (recordLine.find_first_not_of(" \t") == std::string::npos);
     // VTK splits a record at spaces and tabs only: any other control character (a vertical
     // tab) would end up inside a number.
-    for (char c : recordLine)
-      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f)
-        fail("element '" + e.name + "' record " + std::to_string(r) +
+    if (holdsControlCharacter(recordLine))
+      fail("element '" + e.name + "' record " + std::to_string(r) +
              " holds a control character (corrupt file?)");
     tokens.clear();
     next = 0;

@@ -5,22 +5,22 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "data/error.h"
+#include "data/io/header_text.h"
 #include "data/io/mesh_file_checks.h"
 
 namespace easel::io {
 
 namespace {
 
-bool allNumbers(std::istringstream& w, int minimum) {
-  int n = 0;
-  for (std::string t; w >> t; ++n) {
-    char* end = nullptr;
-    std::strtod(t.c_str(), &end);
-    if (end != t.c_str() + t.size()) return false;
-  }
-  return n >= minimum;
+// The rest of a line as at least `minimum` numbers.
+bool allNumbers(std::istringstream& w, std::size_t minimum) {
+  std::string rest;
+  std::getline(w, rest);
+  std::vector<double> values;
+  return parseNumbers(rest, values) && values.size() >= minimum;
 }
 
 // A 1-based index (or negative, relative to the end) into `count` items so far; 0 when absent.
@@ -44,9 +44,7 @@ void validateObj(const std::filesystem::path& path) {
   for (std::string line; std::getline(in, line);) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    for (char c : line)
-      if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f)
-        fail("holds a control character (corrupt file?)");
+    if (holdsControlCharacter(line)) fail("holds a control character (corrupt file?)");
     std::istringstream w(line);
     std::string key;
     if (!(w >> key) || key[0] == '#') continue;
