@@ -7,6 +7,7 @@ add_library(easel_data
   camera.cpp
   image.cpp
   file_replace.cpp
+  host_memory.cpp
   volume_report.cpp
   histogram.cpp
   histogram_cache.cpp

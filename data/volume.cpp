@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "data/error.h"
+#include "data/host_memory.h"
 
 namespace easel {
 
@@ -34,6 +35,7 @@ std::size_t voxelTypeSize(VoxelType t) {
 // 2^34 bytes: far above any study a desktop viewer can hold, low enough to catch overflowed
 // dimensions read from a corrupt header before we try to allocate them.
 constexpr std::size_t kMaxVolumeBytes = std::size_t{1} << 34;
+constexpr std::size_t kHostCheckBytes = std::size_t{1} << 20;
 
 Volume::Volume(std::array<int, 3> dims, VoxelType type, int components)
     : dims_(dims), components_(components), type_(type) {
@@ -48,6 +50,12 @@ Volume::Volume(std::array<int, 3> dims, VoxelType type, int components)
     throw LimitError("volume of " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
                      std::to_string(dims[2]) + " " + voxelTypeName(type) + " needs " +
                      std::to_string(bytes / (1 << 30)) + " GiB, above the 16 GiB host limit");
+  // Small volumes skip the /proc read: they cannot be what exhausts memory.
+  if (bytes >= double(kHostCheckBytes))
+    requireHostMemory("a volume of " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
+                          "x" + std::to_string(dims[2]) + " " + voxelTypeName(type) +
+                          (components > 1 ? " x " + std::to_string(components) + " channels" : ""),
+                      bytes);
   bytes_.resize(std::size_t(bytes));
 }
 

@@ -15,6 +15,7 @@
 
 #include "data/error.h"
 #include "data/io/dicom_errors.h"
+#include "data/io/gdcm_messages.h"
 
 namespace easel::dicom {
 namespace fs = std::filesystem;
@@ -62,6 +63,7 @@ DirectoryScan scanDicomDirectory(const fs::path& dir) {
   if (!fs::is_directory(dir, ec)) {
     throw InputError(dir.string(), fs::exists(dir, ec) ? "not a directory" : "does not exist");
   }
+  io::GdcmMessages gdcm;
   auto scanner = vtkSmartPointer<vtkDICOMDirectory>::New();
   const auto errors = ErrorCollector::attach(scanner);
   scanner->SetDirectoryName(dir.string().c_str());
@@ -70,6 +72,7 @@ DirectoryScan scanDicomDirectory(const fs::path& dir) {
 
   DirectoryScan out;
   out.unreadable = errors->messages;
+  out.libraryMessages = gdcm.take();
   std::set<std::string> inSeries;
   for (int study = 0; study < scanner->GetNumberOfStudies(); ++study) {
     const vtkDICOMItem& studyRecord = scanner->GetStudyRecord(study);

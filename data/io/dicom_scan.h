@@ -21,6 +21,8 @@ struct DirectoryScan {
   // Regular files of the directory itself that are in no series: not DICOM, or DICOM without
   // pixel data (DICOMDIR is not counted).
   std::vector<std::string> ignored;
+  // What GDCM printed while the directory was scanned (a loaded series reports it as warnings).
+  std::vector<std::string> libraryMessages;
 };
 
 // Throws InputError if `dir` is not a readable directory; an empty result is not an error here.

@@ -5,10 +5,12 @@
 #include <system_error>
 
 #include "data/error.h"
+#include "data/host_memory.h"
 #include "data/io/dicom_geometry.h"
 #include "data/io/dicom_pixels.h"
 #include "data/io/dicom_scan.h"
 #include "data/io/dicom_slice_file.h"
+#include "data/io/gdcm_messages.h"
 
 namespace easel {
 namespace fs = std::filesystem;
@@ -158,8 +160,10 @@ Volume loadDicomSeries(const fs::path& path, const std::string& seriesUid) {
 Volume dicom::loadScannedSeries(const dicom::DirectoryScan& scan,
                                 const dicom::ScannedSeries& series, const fs::path& dir) {
   const std::string where = dir.string();
+  io::GdcmMessages gdcm;
   std::vector<std::string> warnings;
   reportSkippedFiles(scan, warnings);
+  for (const std::string& said : scan.libraryMessages) warnings.push_back(where + ": " + said);
 
   std::vector<SliceFile> files;
   std::vector<SliceHeader> headers;
@@ -201,6 +205,9 @@ Volume dicom::loadScannedSeries(const dicom::DirectoryScan& scan,
 
   const int nx = first.header.columns, ny = first.header.rows;
   const int nz = static_cast<int>(stack.order.size());
+  requireHostMemory(where + ": " + std::to_string(nz) + " slices of " + std::to_string(nx) + "x" +
+                        std::to_string(ny),
+                    double(nx) * ny * nz * first.components * voxelTypeSize(type));
   Volume v({nx, ny, nz}, type, first.components);
   v.voxelToWorld = stack.voxelToWorld;
   v.source = where;
@@ -237,6 +244,7 @@ Volume dicom::loadScannedSeries(const dicom::DirectoryScan& scan,
     outside.merge(dicom::readSlicePixels(files[stack.order[k]], v, k, bitsStoredMin, rescaleOnCopy,
                                          warnings));
   }
+  for (const std::string& said : gdcm.take()) warnings.push_back(where + ": " + said);
   if (outside.count > 0) {
     warnings.push_back(
         std::to_string(outside.count) + " voxel" + (outside.count == 1 ? " has" : "s have") +

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "data/error.h"
+#include "data/io/dicom_meta_check.h"
 
 namespace easel::dicom {
 namespace {
@@ -62,6 +63,7 @@ std::optional<PixelKind> pixelKind(int vtkType) {
 }  // namespace
 
 SliceFile readSliceHeader(const std::string& path) {
+  validateDicomMetaInformation(path);
   SliceFile f;
   f.reader = vtkSmartPointer<vtkDICOMReader>::New();
   f.errors = ErrorCollector::attach(f.reader);

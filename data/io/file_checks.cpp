@@ -41,8 +41,12 @@ std::string lowerExtension(const fs::path& path) {
 std::string readFilePrefix(const fs::path& path, std::size_t maxBytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot be opened for reading");
-  std::string buf(maxBytes, '\0');
-  in.read(buf.data(), std::streamsize(maxBytes));
+  // Never allocate more than the file holds: callers pass generous limits.
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  const std::size_t want = ec ? maxBytes : std::size_t(std::min<std::uintmax_t>(size, maxBytes));
+  std::string buf(want, '\0');
+  in.read(buf.data(), std::streamsize(want));
   buf.resize(std::size_t(in.gcount()));
   return buf;
 }

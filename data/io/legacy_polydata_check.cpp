@@ -2,10 +2,13 @@
 // vtkPolyDataReader sees it. VTK 9.1 dereferences a null pointer when a cell section ends
 // before its declared size (found by tests/fuzz/fuzz_mesh_file.cpp), so every declared count
 // must be present, and every cell must index a point the file has.
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "data/error.h"
 #include "data/io/header_text.h"
@@ -34,8 +37,7 @@ class PolyDataCheck {
   }
 
   void run() {
-    if (line("the version line").rfind("# vtk DataFile", 0) != 0)
-      fail("no '# vtk DataFile' first line");
+    vtk5_ = legacyVtkMajorVersion(line("the version line"), path_) >= 5;
     line("the title line");
     const std::string mode = lower(line("ASCII/BINARY"));
     binary_ = mode.rfind("binary", 0) == 0;
@@ -52,18 +54,20 @@ class PolyDataCheck {
         if (lower(kind).rfind("polydata", 0) != 0) return;
         continue;
       }
+      // Section lines hold exactly their fields: vtkPolyDataReader 9.1 dereferences null on a
+      // count followed by other characters ("POLYGONS 1 4)", found by fuzz_mesh_file).
+      std::string first, second, extra;
+      w >> first >> second;
+      const bool exact = !(w >> extra);
       if (key == "points") {
-        long long n = -1;
-        std::string type;
-        w >> n >> type;
-        if (!w || n < 0 || typeSize(type) == 0) fail("bad POINTS line '" + current_ + "'");
+        const long long n = count(first);
+        if (!exact || n < 0 || typeSize(second) == 0) fail("bad POINTS line '" + current_ + "'");
         points_ = n;
-        values(3 * n, typeSize(type), "POINTS");
+        values(3 * n, typeSize(second), "POINTS");
       } else if (key == "vertices" || key == "lines" || key == "polygons" ||
                  key == "triangle_strips") {
-        long long cells = -1, size = -1;
-        w >> cells >> size;
-        if (!w || cells < 0 || size < 0) fail("bad " + k + " line '" + current_ + "'");
+        const long long cells = count(first), size = count(second);
+        if (!exact || cells < 0 || size < 0) fail("bad " + k + " line '" + current_ + "'");
         if (points_ < 0) fail(k + " before POINTS");
         cellSection(k, cells, size);
       } else if (key == "point_data" || key == "cell_data" || key == "field") {
@@ -126,33 +130,99 @@ class PolyDataCheck {
   void cellSection(const std::string& k, long long cells, long long size) {
     const std::streamoff start = in_.tellg();
     std::string next;
-    if (nextKeyword(next) && next == "offsets") {
-      values(cells, typeOf(current_), k + " OFFSETS");
+    const bool offsets = nextKeyword(next) && next == "offsets";
+    // vtkPolyDataReader picks the layout by the file's version, not by what follows.
+    if (offsets != vtk5_)
+      fail(k + (vtk5_ ? ": a version 5 file needs OFFSETS and CONNECTIVITY"
+                      : ": OFFSETS in a file of version below 5, which VTK reads in the legacy layout"));
+    if (offsets) {
+      // vtkCellArray trusts these: offsets that step back or past the connectivity, or an index
+      // past the points, make vtkPolyDataReader 9.1 read out of bounds (a crash the
+      // fault-injection test found with one flipped digit).
+      const std::vector<long long> off = integers(cells, typeOf(current_), k + " OFFSETS");
       if (!nextKeyword(next) || next != "connectivity") fail(k + ": OFFSETS without CONNECTIVITY");
-      values(size, typeOf(current_), k + " CONNECTIVITY");
+      const std::vector<long long> conn = integers(size, typeOf(current_), k + " CONNECTIVITY");
+      if (!off.empty() && (off.front() != 0 || off.back() != size))
+        fail(k + ": OFFSETS must run from 0 to the CONNECTIVITY size " + std::to_string(size));
+      for (std::size_t i = 1; i < off.size(); ++i)
+        if (off[i] < off[i - 1])
+          fail(k + ": OFFSETS step back at cell " + std::to_string(i - 1) + " (" +
+               std::to_string(off[i - 1]) + " then " + std::to_string(off[i]) + ")");
+      checkIndices(conn, k + " CONNECTIVITY");
       return;
     }
     in_.clear();
     in_.seekg(start);
-    if (binary_) return values(size, 4, k);
-    long long read = 0;
+    // Legacy layout: per cell its point count, then its indices, `size` integers in all.
+    const std::vector<long long> ints = integers(size, 4, k);
+    std::size_t at = 0;
     for (long long c = 0; c < cells; ++c) {
-      long long n = -1;
-      if (!(in_ >> n) || n < 0 || read + 1 + n > size)
+      const long long n = at < ints.size() ? ints[at] : -1;
+      if (n < 0 || double(at) + 1.0 + double(n) > double(ints.size()))
         fail(k + ": cell " + std::to_string(c) + " of " + std::to_string(cells) +
              " is missing or overruns the declared size " + std::to_string(size));
-      read += 1 + n;
       for (long long i = 0; i < n; ++i) {
-        long long index = -1;
-        if (!(in_ >> index)) fail(k + ": cell " + std::to_string(c) + " ends early (truncated?)");
+        const long long index = ints[at + 1 + std::size_t(i)];
         if (index < 0 || index >= points_)
           fail(k + ": cell " + std::to_string(c) + " indexes point " + std::to_string(index) +
                " of " + std::to_string(points_));
       }
+      at += 1 + std::size_t(n);
     }
-    if (read != size)
-      fail(k + " declares size " + std::to_string(size) + "; its cells hold " +
-           std::to_string(read));
+    if (at != ints.size())
+      fail(k + " declares size " + std::to_string(size) + "; its cells hold " + std::to_string(at));
+  }
+
+  void checkIndices(const std::vector<long long>& indices, const std::string& what) const {
+    for (std::size_t i = 0; i < indices.size(); ++i)
+      if (indices[i] < 0 || indices[i] >= points_)
+        fail(what + ": entry " + std::to_string(i) + " indexes point " + std::to_string(indices[i]) +
+             " of " + std::to_string(points_));
+  }
+
+  // `count` integers of `size` bytes (binary: big-endian, as VTK writes legacy files; ASCII:
+  // that many whole numbers).
+  std::vector<long long> integers(long long count, int size, const std::string& what) {
+    std::vector<long long> out;
+    if (binary_) {
+      const std::streamoff start = in_.tellg();
+      in_.seekg(0, std::ios::end);
+      const std::streamoff end = in_.tellg();
+      if (double(end - start) < double(count) * size)
+        fail(what + " declares " + std::to_string(count) + " values; the file ends first (truncated?)");
+      in_.seekg(start);
+      out.reserve(std::size_t(count));
+      std::vector<unsigned char> b(static_cast<std::size_t>(size));
+      for (long long i = 0; i < count; ++i) {
+        in_.read(reinterpret_cast<char*>(b.data()), size);
+        std::uint64_t v = 0;
+        for (unsigned char byte : b) v = (v << 8) | byte;
+        if (size < 8 && (v >> (8 * size - 1)) != 0) v |= ~std::uint64_t{0} << (8 * size);  // sign
+        out.push_back(static_cast<long long>(v));
+      }
+      return out;
+    }
+    for (long long i = 0; i < count; ++i) {
+      std::string token;
+      double value = 0.0;
+      if (!(in_ >> token) || !parseDouble(token, value))
+        fail(what + " declares " + std::to_string(count) + " values; found " + std::to_string(i));
+      if (value != std::floor(value) || std::abs(value) > 9.0e18)
+        fail(what + ": '" + token + "' is not a whole number");
+      out.push_back(static_cast<long long>(value));
+    }
+    return out;
+  }
+
+  // A non-negative whole number written as digits only, or -1.
+  static long long count(const std::string& token) {
+    if (token.empty() || token.size() > 18) return -1;
+    long long v = 0;
+    for (char c : token) {
+      if (c < '0' || c > '9') return -1;
+      v = v * 10 + (c - '0');
+    }
+    return v;
   }
 
   int typeOf(const std::string& header) const {
@@ -168,6 +238,7 @@ class PolyDataCheck {
   std::ifstream in_;
   std::string current_;
   bool binary_ = false;
+  bool vtk5_ = false;  // version 5 or above: cells as OFFSETS and CONNECTIVITY
   long long points_ = -1;
 };
 

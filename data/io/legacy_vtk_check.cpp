@@ -1,5 +1,6 @@
 #include "data/io/legacy_vtk_check.h"
 
+#include <cstdio>
 #include <algorithm>
 #include <array>
 #include <cstdlib>
@@ -41,7 +42,7 @@ void validateLegacyStructuredPoints(const fs::path& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return line;
   };
-  if (next("the version line").rfind("# vtk DataFile", 0) != 0) fail("no '# vtk DataFile' first line");
+  legacyVtkMajorVersion(next("the version line"), path);
   next("the title line");
   const std::string mode = lower(next("ASCII/BINARY"));
   const bool binary = mode.rfind("binary", 0) == 0;
@@ -118,6 +119,18 @@ void validateLegacyStructuredPoints(const fs::path& path) {
   if (count < values)
     fail("truncated: " + std::to_string((long long)values) + " values declared, " +
          std::to_string((long long)count) + " found");
+}
+
+int legacyVtkMajorVersion(const std::string& firstLine, const fs::path& path) {
+  static const std::string kPrefix = "# vtk DataFile Version";
+  if (firstLine.rfind(kPrefix, 0) != 0)
+    throw InputError(path.string(), "legacy VTK: no '# vtk DataFile Version' first line");
+  int major = 0, minor = 0;
+  if (std::sscanf(firstLine.c_str() + kPrefix.size(), "%d.%d", &major, &minor) != 2 || major < 1 ||
+      major > 99)
+    throw InputError(path.string(), "legacy VTK: cannot read the version in '" +
+                                        firstLine.substr(0, 60) + "' (damaged first line?)");
+  return major;
 }
 
 }  // namespace easel::io

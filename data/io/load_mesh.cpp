@@ -24,6 +24,7 @@
 #include "data/io/legacy_vtk_check.h"
 #include "data/io/mesh_file_checks.h"
 #include "data/io/vtk_messages.h"
+#include "data/io/vtk_xml_check.h"
 
 namespace easel {
 
@@ -71,7 +72,10 @@ Mesh loadMesh(const fs::path& path) {
   if (ext == ".stl") io::validateStl(path);
   if (ext == ".ply") io::validatePly(path);
   if (ext == ".obj") io::validateObj(path);
-  if (ext == ".vtp") io::requireCompleteVtkXml(path);
+  if (ext == ".vtp") {
+    io::requireCompleteVtkXml(path);
+    io::validateVtkXml(path, io::VtkXmlKind::PolyData);
+  }
   if (ext == ".vtk") io::validateLegacyPolyData(path);
 
   io::VtkMessages messages;

@@ -171,6 +171,12 @@ void validatePly(const fs::path& path) {
   bool haveXyz = false;
   for (const PlyElement& e : elements) {
     if (e.props.empty()) fail("element '" + e.name + "' has no properties");
+    // vtkPLYReader crashes on a vertex element whose x is missing because y came twice (the
+    // fault-injection test found it): every property name must be unique within its element.
+    for (std::size_t i = 0; i < e.props.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (e.props[i].name == e.props[j].name)
+          fail("property '" + e.props[i].name + "' appears twice in element '" + e.name + "'");
     if (e.name == "vertex") {
       vertexCount = e.count;
       int xyz = 0;

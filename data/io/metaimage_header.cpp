@@ -55,6 +55,15 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
       fail("line " + std::to_string(lineNo) + " is not 'Key = Value': '" + shown + "'");
     }
     const std::string key = lower(trim(line.substr(0, eq)));
+    // MetaIO copies every key into a 255-byte field name (vtkMetaImageReader 9.1 overflowed it
+    // on a long damaged line, found by fuzz_volume_file): keys are short identifiers.
+    bool identifier = !key.empty() && key.size() < 64;
+    for (char c : key) identifier = identifier && (std::isalnum((unsigned char)c) || c == '_');
+    if (!identifier) {
+      std::string shown;
+      for (char c : trim(line.substr(0, eq)).substr(0, 40)) shown += std::isprint((unsigned char)c) ? c : '?';
+      fail("line " + std::to_string(lineNo) + ": '" + shown + "' is not a MetaImage key (damaged header?)");
+    }
     fields[key] = trim(line.substr(eq + 1));
     if (key == "elementdatafile") sawDataFile = true;
   }
@@ -154,8 +163,13 @@ MetaImageHeader parseMetaImageHeader(const std::string& text, const fs::path& fi
   if (const std::string* ao = get("anatomicalorientation")) h.anatomicalOrientation = *ao;
 
   const std::string& df = require("elementdatafile", "ElementDataFile");
-  if (lower(df) == "local") {
+  if (df == "LOCAL" || df == "Local" || df == "local") {
     h.dataOffset = pos;
+  } else if (lower(df) == "local") {
+    // MetaIO takes only these three spellings; any other is a file name to it, and reading a
+    // missing one leaks inside vtkMetaImageReader 9.1 (found by fuzz_volume_file).
+    fail("ElementDataFile = " + df + ": for data in this file write LOCAL (MetaIO reads '" + df +
+         "' as a file name)");
   } else {
     std::istringstream w(df);
     std::string first, extra;

@@ -111,6 +111,12 @@ NrrdHeader parseNrrdHeader(const std::string& text, const fs::path& file) {
   std::map<std::string, std::string> fields;
   std::size_t pos = text.find('\n');
   if (pos == std::string::npos) fail("nothing after the magic line (truncated?)");
+  // The whole first line is the magic: vtkNrrdReader 9.1 hangs on NUL bytes after it there too
+  // (found by fuzz_volume_file).
+  std::string magic = text.substr(0, pos);
+  if (!magic.empty() && magic.back() == '\r') magic.pop_back();
+  if (magic.size() != 8 || magic[7] < '1' || magic[7] > '9')
+    fail("the first line is not a NRRD magic ('NRRD0001' to 'NRRD0009'): damaged file?");
   ++pos;
   bool terminated = false;
   int lineNo = 1;
@@ -125,13 +131,15 @@ NrrdHeader parseNrrdHeader(const std::string& text, const fs::path& file) {
     // vtkNrrdReader 9.1 loops forever on a NUL inside the header (tests/fuzz found it).
     if (line.find('\0') != std::string::npos)
       fail("line " + std::to_string(lineNo) + " holds a NUL byte: the header is not text (corrupt file?)");
+    // vtkNrrdReader 9.1 also never returns on a last header line without its newline (a
+    // detached header whose blank line was damaged; the fault-injection test found it).
+    if (lastLine)
+      fail("line " + std::to_string(lineNo) + " ends without a newline (truncated or damaged header)");
     if (line[0] == '#') continue;
     if (line.find(":=") != std::string::npos) continue;  // key/value pairs carry no layout
     const std::size_t colon = line.find(": ");
-    if (colon == std::string::npos) {
-      if (lastLine) break;  // a cut-off last line; reported below if it mattered
+    if (colon == std::string::npos)
       fail("line " + std::to_string(lineNo) + " is not 'field: value': '" + line.substr(0, 60) + "'");
-    }
     std::string field = lower(line.substr(0, colon));
     if (field == "datafile") field = "data file";
     if (field == "lineskip") field = "line skip";

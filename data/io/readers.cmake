@@ -13,6 +13,7 @@ target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vtk_image_files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/legacy_vtk_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/legacy_polydata_check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vtk_xml_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/nifti_header_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/obj_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/metaimage_header.cpp

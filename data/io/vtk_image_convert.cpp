@@ -20,6 +20,7 @@
 #include <vtkType.h>
 
 #include "data/error.h"
+#include "data/host_memory.h"
 #include "data/io/vtk_messages.h"
 
 namespace easel::io {
@@ -40,6 +41,9 @@ void checkDeclaredSize(const fs::path& path, const std::array<long long, 3>& dim
       << " bytes = " << bytes / double(1 << 30) << " GiB, above the 16 GiB limit (corrupt header?)";
     throw InputError(path.string(), m.str());
   }
+  // The reader's buffer and Easel's copy of it are alive together while a file loads.
+  requireHostMemory(path.string() + ": reading " + d.str() + " voxels (the reader's buffer and Easel's copy)",
+                    2.0 * bytes);
 }
 
 void checkAnnouncedImage(vtkAlgorithm* reader, const fs::path& path) {

@@ -10,6 +10,7 @@
 #include "data/io/volume_formats.h"
 #include "data/io/vtk_image_convert.h"
 #include "data/io/vtk_messages.h"
+#include "data/io/vtk_xml_check.h"
 
 namespace easel::io {
 
@@ -29,6 +30,7 @@ Volume finish(vtkImageData* image, const VtkMessages& messages, const fs::path& 
 Volume readVtkXmlImage(const fs::path& path) {
   requireReadableFile(path, "VTK XML image file");
   requireCompleteVtkXml(path);
+  validateVtkXml(path, VtkXmlKind::ImageData);
   VtkMessages messages;
   vtkNew<vtkXMLImageDataReader> reader;
   messages.watch(reader);

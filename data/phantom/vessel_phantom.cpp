@@ -40,9 +40,15 @@ class TreeBuilder {
   explicit TreeBuilder(std::uint64_t seed) : rng_(seed, kTreeStream) {}
 
   std::vector<VesselSegment> build() {
-    const glm::dvec3 start(rng_.uniform(-0.1, 0.1), rng_.uniform(-0.1, 0.1), -0.45);
-    const glm::dvec3 dir =
-        glm::normalize(glm::dvec3(rng_.uniform(-0.15, 0.15), rng_.uniform(-0.15, 0.15), 1.0));
+    // One draw per statement: the order of draws inside one call's arguments is unspecified
+    // (GCC drew y before x, clang x before y, so the two compilers grew different trees; the
+    // sanitizer build, made with clang, found it). y first keeps the tree GCC always grew.
+    const double startY = rng_.uniform(-0.1, 0.1);
+    const double startX = rng_.uniform(-0.1, 0.1);
+    const glm::dvec3 start(startX, startY, -0.45);
+    const double dirY = rng_.uniform(-0.15, 0.15);
+    const double dirX = rng_.uniform(-0.15, 0.15);
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(dirX, dirY, 1.0));
     grow(start, dir, kRootRadius, rng_.uniform(0.25, 0.32), -1, 0);
     return std::move(segments_);
   }

@@ -4,12 +4,14 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
 #include "data/error.h"
 #include "renderer/gl/context_backends.h"
 #include "renderer/gl/gl.h"
+#include "renderer/gl/objects.h"
 
 namespace easel::gl {
 namespace {
@@ -109,6 +111,31 @@ void Context::makeCurrent() {
   g_loadedFor = this;
 }
 
+namespace {
+
+bool hasExtension(const char* name) {
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i) {
+    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+    if (e && std::strcmp(e, name) == 0) return true;
+  }
+  return false;
+}
+
+// Free video memory where the driver tells it (NVIDIA, AMD), in bytes; 0 where it does not
+// (Mesa, llvmpipe). Read without generating GL errors on drivers that lack the extensions.
+std::size_t freeDeviceMemory() {
+  constexpr GLenum kNvxAvailableKiB = 0x9049;  // GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX
+  constexpr GLenum kAtiTextureFreeKiB = 0x87FC;  // TEXTURE_FREE_MEMORY_ATI
+  GLint kib[4] = {0, 0, 0, 0};
+  if (hasExtension("GL_NVX_gpu_memory_info")) glGetIntegerv(kNvxAvailableKiB, kib);
+  else if (hasExtension("GL_ATI_meminfo")) glGetIntegerv(kAtiTextureFreeKiB, kib);
+  return kib[0] > 0 ? std::size_t(kib[0]) * 1024 : 0;
+}
+
+}  // namespace
+
 void Context::initialise(Backend backend, const std::string& backendLabel, bool softwareHint) {
   backend_ = backend;
   makeCurrent();
@@ -137,6 +164,9 @@ void Context::initialise(Backend backend, const std::string& backendLabel, bool 
   }
   software_ = softwareHint || looksLikeSoftwareRenderer(renderer);
   description_ = renderer + " / " + backendLabel + (software_ ? " (software)" : "");
+  // Without --gpu-budget, a driver that reports its free memory bounds what Easel allocates, so
+  // an oversized volume is refused by name (LimitError) before the driver fails or swaps.
+  if (gpuBudget() == 0) setGpuBudget(freeDeviceMemory());
   if ((flags & GL_CONTEXT_FLAG_DEBUG_BIT) != 0) {
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);

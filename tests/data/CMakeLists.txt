@@ -6,3 +6,6 @@ add_subdirectory(histogram)
 
 # assembleChannels / selectChannels / channelIndex on volumes built in memory.
 easel_add_test(NAME easel_channels_tests SOURCES channels_test.cpp LABELS unit)
+
+# requireHostMemory before allocations: limits, the EASEL_HOST_MEMORY override, refusals.
+easel_add_test(NAME easel_host_memory_tests SOURCES host_memory_test.cpp LABELS unit)

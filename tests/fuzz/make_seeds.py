@@ -97,4 +97,58 @@ put("mesh_file", "tri.vtp", b"\4" + b'<?xml version="1.0"?>\n<VTKFile type="Poly
     b'format="ascii">0 0 0 1 0 0 0 1 0</DataArray></Points><Polys><DataArray type="Int32" '
     b'Name="connectivity" format="ascii">0 1 2</DataArray><DataArray type="Int32" '
     b'Name="offsets" format="ascii">3</DataArray></Polys></Piece></PolyData></VTKFile>\n')
+# DICOM directories: the input is split at each "EASELSLICE" into the files of one folder.
+# A 3-slice 8x6 CT series in explicit VR little endian, written by hand (no packages here).
+def dicom_element(group, element, vr, value):
+    if isinstance(value, str):
+        value = value.encode()
+        if len(value) % 2:
+            value += b"\0" if vr == "UI" else b" "
+    head = struct.pack("<HH", group, element) + vr.encode()
+    if vr in ("OB", "OW", "SQ", "UN", "UT"):
+        return head + b"\0\0" + struct.pack("<I", len(value)) + value
+    return head + struct.pack("<H", len(value)) + value
+
+
+def dicom_slice(k):
+    sop = f"1.2.826.0.1.3680043.2.1125.9.{k + 1}"
+    meta = (dicom_element(0x0002, 0x0001, "OB", b"\0\1")
+            + dicom_element(0x0002, 0x0002, "UI", "1.2.840.10008.5.1.4.1.1.2")
+            + dicom_element(0x0002, 0x0003, "UI", sop)
+            + dicom_element(0x0002, 0x0010, "UI", "1.2.840.10008.1.2.1"))
+    meta = dicom_element(0x0002, 0x0000, "UL", struct.pack("<I", len(meta))) + meta
+    us = lambda v: struct.pack("<H", v)
+    body = b"".join([
+        dicom_element(0x0008, 0x0016, "UI", "1.2.840.10008.5.1.4.1.1.2"),
+        dicom_element(0x0008, 0x0018, "UI", sop),
+        dicom_element(0x0008, 0x0060, "CS", "CT"),
+        dicom_element(0x0010, 0x0010, "PN", "Fuzz^Seed"),
+        dicom_element(0x0018, 0x0050, "DS", "2"),
+        dicom_element(0x0018, 0x0060, "DS", "120"),
+        dicom_element(0x0020, 0x000D, "UI", "1.2.826.0.1.3680043.2.1125.9"),
+        dicom_element(0x0020, 0x000E, "UI", "1.2.826.0.1.3680043.2.1125.9.100"),
+        dicom_element(0x0020, 0x0013, "IS", str(k + 1)),
+        dicom_element(0x0020, 0x0032, "DS", f"0\\0\\{2 * k}"),
+        dicom_element(0x0020, 0x0037, "DS", "1\\0\\0\\0\\1\\0"),
+        dicom_element(0x0020, 0x0052, "UI", "1.2.826.0.1.3680043.2.1125.9.200"),
+        dicom_element(0x0028, 0x0002, "US", us(1)),
+        dicom_element(0x0028, 0x0004, "CS", "MONOCHROME2"),
+        dicom_element(0x0028, 0x0010, "US", us(6)),
+        dicom_element(0x0028, 0x0011, "US", us(8)),
+        dicom_element(0x0028, 0x0030, "DS", "0.5\\0.5"),
+        dicom_element(0x0028, 0x0100, "US", us(16)),
+        dicom_element(0x0028, 0x0101, "US", us(12)),
+        dicom_element(0x0028, 0x0102, "US", us(11)),
+        dicom_element(0x0028, 0x0103, "US", us(1)),
+        dicom_element(0x0028, 0x1052, "DS", "-1024"),
+        dicom_element(0x0028, 0x1053, "DS", "1"),
+        dicom_element(0x7FE0, 0x0010, "OW", struct.pack("<48h", *range(48 * k, 48 * k + 48))),
+    ])
+    return b"\0" * 128 + b"DICM" + meta + body
+
+
+put("dicom_directory", "three-slices", b"EASELSLICE".join(dicom_slice(k) for k in range(3)))
+put("dicom_directory", "one-slice", dicom_slice(0))
+put("dicom_directory", "slice-and-text",
+    dicom_slice(1) + b"EASELSLICE" + b"not a DICOM file\n")
 print("seeds written to", seeds)

@@ -247,6 +247,25 @@ TEST_F(DicomSynthetic, TruncatedLastFileIsSkippedWithAWarningNamingIt) {
       << allWarnings(v);
 }
 
+// GDCM (which vtk-dicom hands some files to) aborts the process on a meta element with an
+// invalid VR; found by tests/fuzz/fuzz_dicom_directory.cpp.
+TEST_F(DicomSynthetic, MetaInformationWithAnInvalidVrIsRefusedNamingTheFile) {
+  SyntheticSeries s;
+  const auto files = test::writeSynthetic(dir, s);
+  std::ifstream in(files[2], std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::string transferSyntax("\x02\x00\x10\x00UI", 6);
+  const std::size_t at = bytes.find(transferSyntax);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 4] = ']';
+  std::ofstream(files[2], std::ios::binary | std::ios::trunc) << bytes;
+  const std::string msg = test::inputErrorMessageOf([&] { loadDicomSeries(dir); });
+  EXPECT_NE(msg.find("element (0002,0010) has VR ']I', which is not a DICOM VR"), std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find(files[2].filename().string()), std::string::npos) << msg;
+}
+
 TEST_F(DicomSynthetic, RescaleThatDiffersPerSliceBecomesFloatValues) {
   SyntheticSeries lower;
   lower.studyUid = "1.2.826.0.1.3680043.2.1125.7";

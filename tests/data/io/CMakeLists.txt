@@ -12,11 +12,20 @@ easel_add_test(NAME easel_io_tests
     nrrd_test.cpp
     metaimage_test.cpp
     vtk_image_test.cpp
+    volume_samples.cpp
     volume_errors_test.cpp
     mesh_test.cpp
     image_file_test.cpp
     golden_test.cpp
   LIBS ${VTK_LIBRARIES} ZLIB::ZLIB
+  LABELS unit)
+
+# Bytes flipped in the header and voxel data of every volume format, a DICOM slice and every
+# mesh format; prints the fault matrix (docs/robustness.md).
+easel_add_test(NAME easel_fault_injection_tests
+  SOURCES io_test_util.cpp vtk_test_writers.cpp volume_samples.cpp fault_injection_test.cpp
+          ../dicom/synthetic_series.cpp
+  LIBS ${VTK_LIBRARIES} VTK::DICOM ZLIB::ZLIB
   LABELS unit)
 
 easel_add_test(NAME easel_io_data_tests

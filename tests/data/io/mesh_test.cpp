@@ -154,7 +154,9 @@ TEST(IoMesh, Errors) {
       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
       "0 0 0 1 0 0 0 1 0\n";
   writeBytes(dir / "cut.vtk", head + "POLYGONS 1 2\n");
-  expectError(dir / "cut.vtk", "POLYGONS: cell 0 of 1 is missing or overruns");
+  expectError(dir / "cut.vtk", "POLYGONS declares 2 values; found 0");
+  writeBytes(dir / "paren.vtk", head + "POLYGONS 1 4)\n3 0 1 2\n");  // found by fuzz_mesh_file
+  expectError(dir / "paren.vtk", "bad POLYGONS line 'POLYGONS 1 4)'");
   writeBytes(dir / "far.vtk", head + "POLYGONS 1 4\n3 0 1 7\n");
   expectError(dir / "far.vtk", "indexes point 7 of 3");
   writeBytes(dir / "few.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
@@ -164,6 +166,19 @@ TEST(IoMesh, Errors) {
                              "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
                              "OFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1\n");
   expectError(dir / "v5.vtk", "POLYGONS CONNECTIVITY declares 3 values; found 2");
+  // vtkPolyDataReader picks the cell layout by the version line and trusts the offsets: a
+  // damaged version or an offset that steps back made it crash (found by the fault-injection
+  // test, tests/data/io/fault_injection_test.cpp).
+  const std::string v5 = "ASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                         "POLYGONS 3 6\nOFFSETS vtktypeint64\n";
+  writeBytes(dir / "version.vtk", "# vtk DataFile Version!5.1\nt\n" + v5 + "0 3 6\nCONNECTIVITY vtktypeint64\n0 1 2 0 1 2\n");
+  expectError(dir / "version.vtk", "cannot read the version in '# vtk DataFile Version!5.1'");
+  writeBytes(dir / "back.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+                               "0 0 0 1 0 0 0 1 0\nPOLYGONS 4 6\nOFFSETS vtktypeint64\n0 4 2 6\n"
+                               "CONNECTIVITY vtktypeint64\n0 1 2 0 1 2\n");
+  expectError(dir / "back.vtk", "OFFSETS step back at cell 1 (4 then 2)");
+  writeBytes(dir / "old.vtk", "# vtk DataFile Version 4.2\nt\n" + v5 + "0 3 6\nCONNECTIVITY vtktypeint64\n0 1 2 0 1 2\n");
+  expectError(dir / "old.vtk", "OFFSETS in a file of version below 5");
   // vtkOBJReader keeps a face whose vertex was never read (found by fuzz_mesh_file.cpp).
   writeBytes(dir / "face.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n");
   expectError(dir / "face.obj", "OBJ line 3: '3' names a vertex");
@@ -188,6 +203,46 @@ TEST(IoMesh, Errors) {
   binaryHeader[plyHead.find("face")] = '\xc0';
   writeBytes(dir / "byte.ply", binaryHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   expectError(dir / "byte.ply", "not ASCII text");
+}
+
+// vtkPLYReader 9.1 crashes on a vertex element that names y twice and x never (found by the
+// fault-injection test).
+TEST(IoMesh, PlyPropertyNamedTwiceIsRefused) {
+  TempDir dir;
+  writeBytes(dir / "twice.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float y\nproperty float y\n"
+             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+             "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  ::testing::internal::CaptureStderr();
+  try {
+    loadMesh(dir / "twice.ply");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("property 'y' appears twice in element 'vertex'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
+// vtkXMLPolyDataReader 9.1 leaks what it read when the points lose their NumberOfComponents
+// (one flipped letter; found by the sanitized fault-injection test).
+TEST(IoMesh, VtpPointsThatAreNotThreeVectorsAreRefused) {
+  TempDir dir;
+  writeOctahedron(dir / "m.vtp", MeshFormat::Vtp);
+  std::string text = readBytes(dir / "m.vtp");
+  const std::string from = "Name=\"Points\" NumberOfComponents=\"3\"";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "Name=\"Points\" NumbesOfComponents=\"3\"");
+  writeBytes(dir / "bad.vtp", text);
+  try {
+    loadMesh(dir / "bad.vtp");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("NumberOfComponents 1 (missing or damaged attribute?)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(IoMesh, TruncatedFilesAreErrors) {

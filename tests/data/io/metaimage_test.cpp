@@ -128,4 +128,21 @@ TEST(IoMetaImageHeader, AbsurdCompressedDataSizeIsRefused) {
   }
 }
 
+// MetaIO reads LOCAL, Local and local as "data in this file" and any other spelling as a file
+// name; vtkMetaImageReader leaked on "LOCAl" (found by fuzz_volume_file).
+TEST(IoMetaImage, LocalInAnotherSpellingIsRefused) {
+  TempDir dir;
+  for (const char* ok : {"LOCAL", "Local", "local"}) {
+    writeBytes(dir / "v.mha", header(ok, false) + coded());
+    EXPECT_NO_THROW(loadVolume(dir / "v.mha")) << ok;
+  }
+  expectLoadRefused(dir, "v.mha", header("LOCAl", false) + coded(),
+                    "ElementDataFile = LOCAl: for data in this file write LOCAL");
+  // A key MetaIO would copy into its 255-byte field name (found by fuzz_volume_file).
+  expectLoadRefused(dir, "long.mha", std::string(300, 'K') + " = 1\n" + header("LOCAL", false) + coded(),
+                    "is not a MetaImage key");
+  expectLoadRefused(dir, "odd.mha", "Object<Type = Image\n" + header("LOCAL", false) + coded(),
+                    "'Object<Type' is not a MetaImage key");
+}
+
 }  // namespace easel::test

@@ -92,6 +92,31 @@ TEST(IoNrrd, DetachedHeaderRawAndGzip) {
   EXPECT_TRUE(voxelsAtFileWorld(g, d, flipToLps({-1, -1, 1}, kFileGeometry)));
 }
 
+// vtkNrrdReader 9.1 never returns on a header whose last line has no newline (found by the
+// fault-injection test: the blank line of a detached header flipped to a vertical tab).
+TEST(IoNrrd, DetachedHeaderWhoseLastLineHasNoNewlineIsRefused) {
+  TempDir dir;
+  const std::array<int, 3> d{4, 5, 6};
+  writeBytes(dir / "v.raw", codedShorts(d));
+  std::string h = header(d, "LPS", "raw", "data file: v.raw\n");
+  h.pop_back();
+  for (const std::string& bad : {h.substr(0, h.size() - 1), h + "\x0b", h + "x"})
+    expectLoadRefused(dir, "v.nhdr", bad, "ends without a newline");
+  writeBytes(dir / "v.nhdr", h);
+  EXPECT_NO_THROW(loadVolume(dir / "v.nhdr"));
+}
+
+// vtkNrrdReader 9.1 hangs on NUL bytes on the magic line as well (found by fuzz_volume_file).
+TEST(IoNrrd, DamagedMagicLineIsRefused) {
+  TempDir dir;
+  const std::array<int, 3> d{4, 5, 6};
+  const std::string h = header(d, "LPS", "raw");
+  for (const std::string& magic : {std::string("NRRD0004\x01\0\0-", 13), std::string("NRRD00045"),
+                                   std::string("NRRD000")})
+    expectLoadRefused(dir, "v.nrrd", magic + h.substr(h.find('\n')) + codedShorts(d),
+                      "the first line is not a NRRD magic");
+}
+
 TEST(IoNrrd, DetachedDataFileMissingIsNamed) {
   TempDir dir;
   const std::array<int, 3> d{4, 5, 6};

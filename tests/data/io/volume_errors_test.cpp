@@ -1,8 +1,6 @@
 // Bad input for every volume format: truncated files (cut at several offsets), empty files,
 // wrong kinds of path, unknown extensions, unreadable folders. Each must be an InputError
 // naming the file, never a crash, and VTK must not print anything while it happens.
-#include <unistd.h>
-
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -12,90 +10,23 @@
 #include "data/error.h"
 #include "data/io/load_volume.h"
 #include "tests/data/io/io_test_util.h"
+#include "tests/data/io/volume_samples.h"
 #include "tests/data/io/vtk_test_writers.h"
+#include "tests/support/error_message.h"
+#include "tests/support/unprivileged.h"
 
 namespace easel::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<int, 3> kDims{12, 10, 8};
-
-// Writes one valid file of a format into `dir` and returns the path loadVolume() is given and
-// the path whose bytes are cut (different for detached headers).
-struct Sample {
-  std::string name;
-  std::function<std::pair<fs::path, fs::path>(const TempDir&)> write;
-};
-
-void PrintTo(const Sample& s, std::ostream* os) { *os << s.name; }
-
-std::string niftiFile() {
-  NiftiSpec s;
-  s.dims = kDims;
-  s.sformCode = 1;
-  s.srow[0][0] = s.srow[1][1] = s.srow[2][2] = 1.0f;
-  s.voxels = asBytes(codedVoxels<float>(kDims));
-  return niftiBytes(s);
-}
-
-std::string nrrdHeader(const std::string& encoding, const std::string& extra = "") {
-  return "NRRD0004\ntype: float\ndimension: 3\nspace: LPS\nsizes: 12 10 8\n"
-         "space directions: (1,0,0) (0,1,0) (0,0,1)\nendian: little\nencoding: " + encoding +
-         "\nspace origin: (0,0,0)\n" + extra + "\n";
-}
-
-std::string mhaHeader(bool compressed, const std::string& dataFile = "LOCAL") {
-  return std::string("ObjectType = Image\nNDims = 3\nBinaryData = True\nCompressedData = ") +
-         (compressed ? "True" : "False") + "\nDimSize = 12 10 8\nElementType = MET_FLOAT\nElementDataFile = " +
-         dataFile + "\n";
-}
-
-VtkImageSpec vtkSpec() {
-  VtkImageSpec s;
-  s.dims = kDims;
-  s.values = codedVoxels<float>(kDims);
-  return s;
-}
-
-std::vector<Sample> samples() {
-  const std::string floats = asBytes(codedVoxels<float>(kDims));
-  auto same = [](const fs::path& p) { return std::make_pair(p, p); };
-  return {
-      {"nii", [=](const TempDir& d) { writeBytes(d / "v.nii", niftiFile()); return same(d / "v.nii"); }},
-      {"nii.gz", [=](const TempDir& d) { writeBytes(d / "v.nii.gz", gzipBytes(niftiFile())); return same(d / "v.nii.gz"); }},
-      {"nrrd raw", [=](const TempDir& d) { writeBytes(d / "v.nrrd", nrrdHeader("raw") + floats); return same(d / "v.nrrd"); }},
-      {"nrrd gzip", [=](const TempDir& d) { writeBytes(d / "v.nrrd", nrrdHeader("gzip") + gzipBytes(floats)); return same(d / "v.nrrd"); }},
-      {"nhdr raw", [=](const TempDir& d) {
-         writeBytes(d / "v.raw", floats);
-         writeBytes(d / "v.nhdr", nrrdHeader("raw", "data file: v.raw\n"));
-         return std::make_pair(d / "v.nhdr", d / "v.raw");
-       }},
-      {"nhdr gzip", [=](const TempDir& d) {
-         writeBytes(d / "v.raw.gz", gzipBytes(floats));
-         writeBytes(d / "v.nhdr", nrrdHeader("gzip", "data file: v.raw.gz\n"));
-         return std::make_pair(d / "v.nhdr", d / "v.raw.gz");
-       }},
-      {"mha raw", [=](const TempDir& d) { writeBytes(d / "v.mha", mhaHeader(false) + floats); return same(d / "v.mha"); }},
-      {"mha zlib", [=](const TempDir& d) { writeBytes(d / "v.mha", mhaHeader(true) + zlibBytes(floats)); return same(d / "v.mha"); }},
-      {"mhd raw", [=](const TempDir& d) {
-         writeBytes(d / "v.raw", floats);
-         writeBytes(d / "v.mhd", mhaHeader(false, "v.raw"));
-         return std::make_pair(d / "v.mhd", d / "v.raw");
-       }},
-      {"vti ascii", [=](const TempDir& d) { writeVti(d / "v.vti", vtkSpec(), XmlMode::Ascii); return same(d / "v.vti"); }},
-      {"vti appended", [=](const TempDir& d) { writeVti(d / "v.vti", vtkSpec(), XmlMode::Appended); return same(d / "v.vti"); }},
-      {"vti zlib", [=](const TempDir& d) { writeVti(d / "v.vti", vtkSpec(), XmlMode::Compressed); return same(d / "v.vti"); }},
-      {"vtk binary", [=](const TempDir& d) { writeLegacyImage(d / "v.vtk", vtkSpec(), true); return same(d / "v.vtk"); }},
-      {"vtk ascii", [=](const TempDir& d) { writeLegacyImage(d / "v.vtk", vtkSpec(), false); return same(d / "v.vtk"); }},
-  };
-}
-
-class IoTruncated : public ::testing::TestWithParam<Sample> {};
+class IoTruncated : public ::testing::TestWithParam<VolumeSample> {};
 
 TEST_P(IoTruncated, EveryCutIsAnInputErrorNamingTheFile) {
   TempDir dir;
-  const auto [loadPath, cutPath] = GetParam().write(dir);
+  const SampleFiles files = GetParam().write(dir);
+  const fs::path& loadPath = files.load;
+  const fs::path& cutPath = files.payload;
   ASSERT_NO_THROW(loadVolume(loadPath)) << "the untruncated sample must load";
   const std::string full = readBytes(cutPath);
   // Cuts inside the header, at its end, and inside the data (for compressed data: inside the
@@ -123,12 +54,9 @@ TEST_P(IoTruncated, EveryCutIsAnInputErrorNamingTheFile) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Io, IoTruncated, ::testing::ValuesIn(samples()),
-                         [](const ::testing::TestParamInfo<Sample>& p) {
-                           std::string n = p.param.name;
-                           for (char& c : n)
-                             if (!std::isalnum((unsigned char)c)) c = '_';
-                           return n;
+INSTANTIATE_TEST_SUITE_P(Io, IoTruncated, ::testing::ValuesIn(volumeSamples()),
+                         [](const ::testing::TestParamInfo<VolumeSample>& p) {
+                           return sampleTestName(p.param.name);
                          });
 
 TEST(IoVolumeErrors, ZeroByteFiles) {
@@ -249,43 +177,31 @@ TEST(IoVolumeErrors, AbsurdLegacyDimensions) {
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
+// As root (CI) a mode-000 folder is still listable, so the loads run in a child process that
+// has dropped to an unprivileged user.
 TEST(IoVolumeErrors, UnreadableDirectory) {
   TempDir dir;
   const fs::path locked = dir / "locked";
   fs::create_directories(locked);
   writeBytes(locked / "a.dcm", "x");
   fs::permissions(locked, fs::perms::none);
-  std::error_code ec;
-  fs::directory_iterator probe(locked, ec);
-  if (!ec) {
-    fs::permissions(locked, fs::perms::owner_all);
-    GTEST_SKIP() << "this process (uid " << ::getuid() << ") can list a mode-000 directory; "
-                 << "the permission check cannot be exercised here";
-  }
-  try {
-    loadVolume(locked);
-    ADD_FAILURE() << "unreadable directory accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.path(), locked.string());
-    EXPECT_NE(std::string(e.what()).find("cannot list"), std::string::npos) << e.what();
-  }
+  const UnprivilegedResult r =
+      runUnprivileged([&] { return inputErrorMessageOf([&] { loadVolume(locked); }); });
   fs::permissions(locked, fs::perms::owner_all);
+  ASSERT_TRUE(r.ran) << r.output;
+  EXPECT_EQ(r.output.rfind(locked.string() + ": ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("cannot list"), std::string::npos) << r.output;
 }
 
 TEST(IoVolumeErrors, UnreadableFile) {
   TempDir dir;
-  writeBytes(dir / "v.nii", niftiFile());
+  writeBytes(dir / "v.nii", sampleNiftiBytes());
   fs::permissions(dir / "v.nii", fs::perms::none);
-  if (::access((dir / "v.nii").c_str(), R_OK) == 0) {
-    fs::permissions(dir / "v.nii", fs::perms::owner_all);
-    GTEST_SKIP() << "this process (uid " << ::getuid() << ") can read a mode-000 file";
-  }
-  try {
-    loadVolume(dir / "v.nii");
-    ADD_FAILURE() << "unreadable file accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot be opened"), std::string::npos) << e.what();
-  }
+  const UnprivilegedResult r =
+      runUnprivileged([&] { return inputErrorMessageOf([&] { loadVolume(dir / "v.nii"); }); });
+  ASSERT_TRUE(r.ran) << r.output;
+  EXPECT_EQ(r.output.rfind((dir / "v.nii").string() + ": ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("cannot be opened"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "data/error.h"
 #include "data/io/load_volume.h"
 #include "tests/data/io/io_test_util.h"
@@ -106,6 +108,38 @@ TEST(IoVti, AbsurdExtentIsRefusedBeforeAllocation) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.path(), (dir / "huge.vti").string());
   }
+}
+
+// One flipped digit of an appended array's offset made vtkXMLImageDataReader 9.1 read past its
+// buffer (a segfault, found by the fault-injection test); a split number in an ASCII array made
+// it shift every later value. Both are refused before VTK reads the file.
+TEST(IoVti, AppendedLayoutPastTheDataIsRefused) {
+  TempDir dir;
+  for (XmlMode mode : {XmlMode::Appended, XmlMode::Compressed}) {
+    writeVti(dir / "v.vti", obliqueSpec(), mode);
+    const std::string text = readBytes(dir / "v.vti");
+    const std::size_t at = text.find("offset=\"0\"");
+    ASSERT_NE(at, std::string::npos);
+    for (const char* offset : {"offset=\"1\"", "offset=\"99999999\"", "offset=\"-1\""}) {
+      SCOPED_TRACE(offset);
+      std::string bad = text;
+      bad.replace(at, std::strlen("offset=\"0\""), offset);
+      expectLoadRefused(dir, "bad.vti", bad, "VTK XML: DataArray");
+    }
+  }
+}
+
+TEST(IoVti, AsciiArrayWithTheWrongNumberOfValuesIsRefused) {
+  TempDir dir;
+  writeVti(dir / "v.vti", obliqueSpec(), XmlMode::Ascii);
+  const std::string text = readBytes(dir / "v.vti");
+  const std::size_t data = text.find(">", text.find("format=\"ascii\"")) + 1;
+  const std::size_t space = text.find(' ', text.find_first_not_of(" \n", data));
+  std::string extra = text, bad = text;
+  extra.insert(space, " 7");  // one number more
+  expectLoadRefused(dir, "extra.vti", extra, "numbers where its PointData needs");
+  bad.insert(space, "#");  // not a number
+  expectLoadRefused(dir, "bad.vti", bad, "which is not a number");
 }
 
 }  // namespace

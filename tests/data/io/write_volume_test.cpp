@@ -23,6 +23,7 @@
 #include "data/io/nifti_header_fields.h"
 #include "tests/data/io/io_test_util.h"
 #include "tests/support/error_message.h"
+#include "tests/support/unprivileged.h"
 
 namespace easel::test {
 namespace {
@@ -264,6 +265,7 @@ TEST(WriteVolume, FailedWriteLeavesThePreviousFileIntact) {
   EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"keep.nii", "notes.png"}));
 }
 
+// Run as an unprivileged user: root (CI) writes into a read-only folder regardless.
 TEST(WriteVolume, ReadOnlyDirectoryIsRefusedByName) {
   TempDir dir;
   const fs::path locked = dir / "locked";
@@ -271,14 +273,14 @@ TEST(WriteVolume, ReadOnlyDirectoryIsRefusedByName) {
   const fs::path target = locked / "v.nii";
   writeVolume(codedVolume(VoxelType::U8), target);
   const std::string before = readBytes(target);
-  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
-  if (::access(locked.c_str(), W_OK) == 0) {
-    fs::permissions(locked, fs::perms::owner_all);
-    GTEST_SKIP() << "running with privileges that ignore directory permissions (root)";
-  }
-  const std::string m = test::errorMessageOf([&] { writeVolume(codedVolume(VoxelType::I16), target); });
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                              fs::perms::group_exec | fs::perms::others_read |
+                              fs::perms::others_exec);
+  const test::UnprivilegedResult r = test::runUnprivileged(
+      [&] { return test::errorMessageOf([&] { writeVolume(codedVolume(VoxelType::I16), target); }); });
   fs::permissions(locked, fs::perms::owner_all);
-  EXPECT_NE(m.find("'" + locked.string() + "' is not writable"), std::string::npos) << m;
+  ASSERT_TRUE(r.ran) << r.output;
+  EXPECT_NE(r.output.find("'" + locked.string() + "' is not writable"), std::string::npos) << r.output;
   EXPECT_EQ(readBytes(target), before);
   EXPECT_EQ(entries(locked), std::vector<std::string>{"v.nii"});
 }
