@@ -27,6 +27,8 @@ cmake --build --preset sanitize --target easel_fuzz_all
 work=build/sanitize/fuzz
 mkdir -p "$work"
 floor_of() { awk -v t="$1" '$1 == t {print $2}' tests/fuzz/coverage-floors.txt; }
+# A third column lowers the execution minimum for targets whose every input is a folder of files.
+min_execs_of() { awk -v t="$1" -v d="$min_execs" '$1 == t {print ($3 == "" ? d : $3)}' tests/fuzz/coverage-floors.txt; }
 
 # Runs one target; prints its JSON line and leaves "ok" or the verdict in $work/$t.verdict.
 run_target() {
@@ -48,8 +50,8 @@ run_target() {
   floor=$(floor_of "$t")
   if [ "$status" -ne 0 ]; then
     verdict="crash (exit $status; $log, reproducer in $crashes)"
-  elif [ -z "$execs" ] || [ "$execs" -lt "$min_execs" ]; then
-    verdict="too few executions (${execs:-none} < $min_execs; $log)"
+  elif [ -z "$execs" ] || [ "$execs" -lt "$(min_execs_of "$t")" ]; then
+    verdict="too few executions (${execs:-none} < $(min_execs_of "$t"); $log)"
   elif [ -z "$floor" ]; then
     verdict="no coverage floor for $t in tests/fuzz/coverage-floors.txt"
   elif [ -z "$cov" ] || [ "$cov" -lt "$floor" ]; then
