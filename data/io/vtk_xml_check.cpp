@@ -216,6 +216,8 @@ void validateVtkXml(const fs::path& path, VtkXmlKind kind) {
     const std::string name = attribute(tag, "Name").value_or("(unnamed)");
     const std::string what = "DataArray '" + name + "'";
     const std::string type = attribute(tag, "type").value_or("");
+    // String and bit arrays (field data, labels) have no fixed value size: VTK checks them.
+    if (type == "String" || type == "Bit") continue;
     const int size = valueSize(type);
     if (size == 0) fail(what + " has type '" + type + "', not one VTK writes");
     const auto components = parseCount(attribute(tag, "NumberOfComponents").value_or("1"));

@@ -19,7 +19,7 @@ enum class VtkXmlKind { ImageData, PolyData };
 //  - an ASCII array holds something that is not a number;
 //  - the points of a poly data file are not declared as 3 components.
 // Appended data in base64 (VTK's default encoding) is decoded by VTK with its own bounds
-// checks; its layout is not checked here.
+// checks; its layout is not checked here, nor are bit and string arrays (no fixed value size).
 void validateVtkXml(const std::filesystem::path& path, VtkXmlKind kind);
 
 }  // namespace easel::io

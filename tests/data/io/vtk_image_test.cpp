@@ -6,6 +6,14 @@
 
 #include <cstring>
 
+#include <vtkBitArray.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStringArray.h>
+#include <vtkXMLImageDataWriter.h>
+
 #include "data/error.h"
 #include "data/io/load_volume.h"
 #include "tests/data/io/io_test_util.h"
@@ -140,6 +148,38 @@ TEST(IoVti, AsciiArrayWithTheWrongNumberOfValuesIsRefused) {
   expectLoadRefused(dir, "extra.vti", extra, "numbers where its PointData needs");
   bad.insert(space, "#");  // not a number
   expectLoadRefused(dir, "bad.vti", bad, "which is not a number");
+}
+
+// Bit arrays (DataArray type="Bit") and string arrays (<Array type="String">) beside the
+// scalars are valid VTK files; the layout check must let them through in every data mode.
+TEST(IoVti, BitAndStringArraysBesideTheScalarsLoad) {
+  TempDir dir;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 3, 2);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  vtkNew<vtkStringArray> note;
+  note->SetName("note");
+  note->InsertNextValue("hello world");
+  image->GetFieldData()->AddArray(note);
+  vtkNew<vtkBitArray> flags;
+  flags->SetName("flags");
+  flags->SetNumberOfTuples(24);
+  for (int i = 0; i < 24; ++i) flags->SetValue(i, i % 2);
+  image->GetPointData()->AddArray(flags);
+  for (int mode = 0; mode < 3; ++mode) {
+    vtkNew<vtkXMLImageDataWriter> w;
+    w->SetInputData(image);
+    const std::filesystem::path path = dir / ("v" + std::to_string(mode) + ".vti");
+    w->SetFileName(path.c_str());
+    if (mode == 0) w->SetDataModeToAscii();
+    if (mode == 1) {
+      w->SetDataModeToAppended();
+      w->EncodeAppendedDataOff();
+    }
+    if (mode == 2) w->SetDataModeToBinary();
+    ASSERT_EQ(w->Write(), 1);
+    EXPECT_NO_THROW(loadVolume(path)) << path;
+  }
 }
 
 }  // namespace
