@@ -5,7 +5,6 @@
 #include <system_error>
 
 #include "data/error.h"
-#include "data/host_memory.h"
 #include "data/io/dicom_geometry.h"
 #include "data/io/dicom_pixels.h"
 #include "data/io/dicom_scan.h"
@@ -205,10 +204,14 @@ Volume dicom::loadScannedSeries(const dicom::DirectoryScan& scan,
 
   const int nx = first.header.columns, ny = first.header.rows;
   const int nz = static_cast<int>(stack.order.size());
-  requireHostMemory(where + ": " + std::to_string(nz) + " slices of " + std::to_string(nx) + "x" +
-                        std::to_string(ny),
-                    double(nx) * ny * nz * first.components * voxelTypeSize(type));
-  Volume v({nx, ny, nz}, type, first.components);
+  // The Volume checks host memory before allocating; its refusal is given the series' name.
+  Volume v = [&] {
+    try {
+      return Volume({nx, ny, nz}, type, first.components);
+    } catch (const LimitError& e) {
+      throw LimitError(where + ": " + e.what());
+    }
+  }();
   v.voxelToWorld = stack.voxelToWorld;
   v.source = where;
   if (rescaleOnCopy) {

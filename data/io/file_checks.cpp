@@ -1,7 +1,6 @@
 #include "data/io/file_checks.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -49,19 +48,6 @@ std::string readFilePrefix(const fs::path& path, std::size_t maxBytes) {
   in.read(buf.data(), std::streamsize(want));
   buf.resize(std::size_t(in.gcount()));
   return buf;
-}
-
-void requireCompleteVtkXml(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw InputError(path.string(), "cannot be opened for reading");
-  const std::streamoff size = in.tellg();
-  const std::streamoff tail = std::min<std::streamoff>(size, 256);
-  std::string end(std::size_t(tail), '\0');
-  in.seekg(size - tail);
-  in.read(end.data(), tail);
-  while (!end.empty() && std::isspace((unsigned char)end.back())) end.pop_back();
-  if (!end.ends_with("</VTKFile>"))
-    throw InputError(path.string(), "VTK XML file does not end with </VTKFile> (truncated?)");
 }
 
 }  // namespace easel::io

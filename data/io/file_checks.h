@@ -17,8 +17,4 @@ std::string lowerExtension(const std::filesystem::path& path);
 // Up to `maxBytes` from the start of the file (for text headers).
 std::string readFilePrefix(const std::filesystem::path& path, std::size_t maxBytes);
 
-// VTK XML files (.vti, .vtp) end with "</VTKFile>"; VTK's reader silently accepts appended
-// data cut short, so a file without the closing tag is refused as truncated.
-void requireCompleteVtkXml(const std::filesystem::path& path);
-
 }  // namespace easel::io

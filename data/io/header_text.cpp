@@ -35,6 +35,16 @@ bool parseDouble(const std::string& s, double& out) {
   return end == t.c_str() + t.size();
 }
 
+std::optional<std::uint64_t> parseCount(const std::string& s) {
+  if (s.empty() || s.size() > 18) return std::nullopt;
+  std::uint64_t v = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return std::nullopt;
+    v = v * 10 + std::uint64_t(c - '0');
+  }
+  return v;
+}
+
 bool parseNumbers(const std::string& s, std::vector<double>& out) {
   out.clear();
   for (const std::string& w : words(s)) {

@@ -214,15 +214,10 @@ class PolyDataCheck {
     return out;
   }
 
-  // A non-negative whole number written as digits only, or -1.
+  // A count as parseCount reads it, or -1.
   static long long count(const std::string& token) {
-    if (token.empty() || token.size() > 18) return -1;
-    long long v = 0;
-    for (char c : token) {
-      if (c < '0' || c > '9') return -1;
-      v = v * 10 + (c - '0');
-    }
-    return v;
+    const auto v = parseCount(token);
+    return v ? static_cast<long long>(*v) : -1;
   }
 
   int typeOf(const std::string& header) const {

@@ -72,10 +72,7 @@ Mesh loadMesh(const fs::path& path) {
   if (ext == ".stl") io::validateStl(path);
   if (ext == ".ply") io::validatePly(path);
   if (ext == ".obj") io::validateObj(path);
-  if (ext == ".vtp") {
-    io::requireCompleteVtkXml(path);
-    io::validateVtkXml(path, io::VtkXmlKind::PolyData);
-  }
+  if (ext == ".vtp") io::validateVtkXml(path, io::VtkXmlKind::PolyData);
   if (ext == ".vtk") io::validateLegacyPolyData(path);
 
   io::VtkMessages messages;

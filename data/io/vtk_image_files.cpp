@@ -29,7 +29,6 @@ Volume finish(vtkImageData* image, const VtkMessages& messages, const fs::path& 
 
 Volume readVtkXmlImage(const fs::path& path) {
   requireReadableFile(path, "VTK XML image file");
-  requireCompleteVtkXml(path);
   validateVtkXml(path, VtkXmlKind::ImageData);
   VtkMessages messages;
   vtkNew<vtkXMLImageDataReader> reader;

@@ -1,9 +1,9 @@
 #include "data/io/vtk_xml_check.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -11,6 +11,7 @@
 
 #include "data/error.h"
 #include "data/io/file_checks.h"
+#include "data/io/header_text.h"
 
 namespace easel::io {
 
@@ -40,16 +41,6 @@ int valueSize(const std::string& type) {
   if (type == "Int32" || type == "UInt32" || type == "Float32") return 4;
   if (type == "Int64" || type == "UInt64" || type == "Float64" || type == "IdType") return 8;
   return 0;
-}
-
-std::optional<std::uint64_t> parseCount(const std::string& text) {
-  if (text.empty() || text.size() > 19) return std::nullopt;
-  std::uint64_t v = 0;
-  for (char c : text) {
-    if (c < '0' || c > '9') return std::nullopt;
-    v = v * 10 + std::uint64_t(c - '0');
-  }
-  return v;
 }
 
 // Reads the header words of appended blocks.
@@ -96,9 +87,8 @@ std::optional<std::uint64_t> countNumbers(std::string_view text, std::string& ba
     std::size_t j = i;
     while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
     const std::string token(text.substr(i, j - i));
-    char* end = nullptr;
-    std::strtod(token.c_str(), &end);
-    if (end != token.c_str() + token.size()) {
+    double value = 0.0;
+    if (!parseDouble(token, value)) {
       bad = token.substr(0, 40);
       return std::nullopt;
     }
@@ -117,6 +107,22 @@ void validateVtkXml(const fs::path& path, VtkXmlKind kind) {
   std::error_code ec;
   const std::uint64_t fileSize = fs::file_size(path, ec);
   if (ec) fail("cannot read the file size: " + ec.message());
+  // The file's last bytes: its closing tag, and </AppendedData> before it.
+  const std::uint64_t tailSize = std::min<std::uint64_t>(fileSize, 4096);
+  std::string lastBytes(std::size_t(tailSize), '\0');
+  {
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(fileSize - tailSize));
+    in.read(lastBytes.data(), std::streamsize(tailSize));
+  }
+  // VTK's reader silently accepts appended data cut short: a file without its closing tag (in
+  // the last 256 bytes, trailing white space aside) is refused as truncated.
+  std::string closing =
+      lastBytes.substr(lastBytes.size() - std::min<std::size_t>(lastBytes.size(), 256));
+  while (!closing.empty() && std::isspace(static_cast<unsigned char>(closing.back())))
+    closing.pop_back();
+  if (!closing.ends_with("</VTKFile>"))
+    throw InputError(path.string(), "VTK XML file does not end with </VTKFile> (truncated?)");
   // Appended files keep their XML in the first bytes; only inline data needs the long read.
   std::string prefix = readFilePrefix(path, std::size_t{1} << 20);
   std::size_t appendedTag = prefix.find("<AppendedData");
@@ -177,13 +183,7 @@ void validateVtkXml(const fs::path& path, VtkXmlKind kind) {
       ++underscore;
     if (underscore >= prefix.size() || prefix[underscore] != '_')
       fail("<AppendedData> does not start with '_'");
-    // The closing tag is in the last bytes (requireCompleteVtkXml checked the file's end).
-    const std::uint64_t tailSize = std::min<std::uint64_t>(fileSize, 4096);
-    std::ifstream in(path, std::ios::binary);
-    std::string tail(std::size_t(tailSize), '\0');
-    in.seekg(std::streamoff(fileSize - tailSize));
-    in.read(tail.data(), std::streamsize(tailSize));
-    const std::size_t close = tail.rfind("</AppendedData>");
+    const std::size_t close = lastBytes.rfind("</AppendedData>");
     if (close == std::string::npos) fail("no </AppendedData> at the end of the file");
     const std::uint64_t end = fileSize - tailSize + close;
     if (end < underscore + 1) fail("</AppendedData> comes before its data");

@@ -10,7 +10,8 @@ namespace easel::io {
 
 enum class VtkXmlKind { ImageData, PolyData };
 
-// Throws InputError naming the file and the array when:
+// Throws InputError naming the file when it does not end with </VTKFile> (VTK accepts appended
+// data cut short), and naming the array when:
 //  - the VTKFile header_type, byte_order or compressor is not one VTK writes;
 //  - an appended array's offset, header or compressed blocks do not fit inside <AppendedData>;
 //  - an array whose length the file fixes (image point data: the Piece extent's points x

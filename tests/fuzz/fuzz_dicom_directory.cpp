@@ -32,11 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const Error&) {
   }
   try {
-    const Volume v = loadVolume(dir);
-    for (int d : v.dims()) fuzz::require(d > 0, "positive dimensions");
-    fuzz::require(
-        v.byteSize() == v.voxelCount() * std::size_t(v.components()) * voxelTypeSize(v.type()),
-        "the voxel buffer matches the dimensions");
+    fuzz::requireConsistentVolume(loadVolume(dir));
     fuzz::require(listed, "a folder that loads lists at least one series");
   } catch (const Error&) {
   }

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "data/error.h"
+#include "data/volume.h"
 
 namespace easel::fuzz {
 
@@ -26,6 +27,14 @@ inline void require(bool ok, const char* what) {
   if (ok) return;
   std::fprintf(stderr, "fuzz property violated: %s\n", what);
   std::abort();
+}
+
+// A volume that loaded must be what it says: positive dimensions and exactly the bytes its
+// dimensions, type and channels need.
+inline void requireConsistentVolume(const Volume& v) {
+  for (int d : v.dims()) require(d > 0, "positive dimensions");
+  require(v.byteSize() == v.voxelCount() * std::size_t(v.components()) * voxelTypeSize(v.type()),
+          "the voxel buffer matches the dimensions");
 }
 
 // A scratch file of this process for the file-based readers, with the given extension.

@@ -12,11 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string ext = kExtensions[data[0] % (sizeof kExtensions / sizeof *kExtensions)];
   const auto path = fuzz::writeScratch(data + 1, size - 1, ext);
   try {
-    const Volume v = loadVolume(path);
-    for (int d : v.dims()) fuzz::require(d > 0, "positive dimensions");
-    fuzz::require(
-        v.byteSize() == v.voxelCount() * std::size_t(v.components()) * voxelTypeSize(v.type()),
-        "the voxel buffer matches the dimensions");
+    fuzz::requireConsistentVolume(loadVolume(path));
   } catch (const Error&) {
   }
   return 0;

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -118,22 +119,14 @@ struct Attempt {
   std::string detail;
 };
 
-// Loads `path` and sorts the result against `reference`. `named` must appear in an error's text.
-Attempt loadAndCompare(const fs::path& path, const Volume& reference, const std::string& named) {
+// Runs `sort`, which loads a file and sorts what loaded into an outcome. Whatever it throws is
+// sorted here: an easel::Error naming `named` is a refusal, anything else a failure; text
+// printed to stderr meanwhile is a failure too.
+Attempt attemptLoad(const std::function<Attempt()>& sort, const std::string& named) {
   Attempt a;
   ::testing::internal::CaptureStderr();
   try {
-    const Volume v = loadVolume(path);
-    a.warned = v.warnings.size() > reference.warnings.size();
-    if (const std::string broken = brokenInvariant(v); !broken.empty()) {
-      a.detail = "loaded with " + broken;
-    } else if (v.dims() != reference.dims() || v.components() != reference.components() ||
-               v.voxelToWorld != reference.voxelToWorld) {
-      a.outcome = Outcome::GeometryChanged;
-    } else {
-      a.valuesChanged = valuesChanged(v, reference);
-      a.outcome = a.valuesChanged == 0 ? Outcome::Identical : Outcome::Changed;
-    }
+    a = sort();
   } catch (const Error& e) {
     const std::string msg = e.what();
     if (msg.find(named) == std::string::npos)
@@ -151,16 +144,33 @@ Attempt loadAndCompare(const fs::path& path, const Volume& reference, const std:
   return a;
 }
 
+// Loads `path` and sorts the volume against `reference`.
+Attempt compareVolume(const fs::path& path, const Volume& reference) {
+  Attempt a;
+  const Volume v = loadVolume(path);
+  a.warned = v.warnings.size() > reference.warnings.size();
+  if (const std::string broken = brokenInvariant(v); !broken.empty()) {
+    a.detail = "loaded with " + broken;
+  } else if (v.dims() != reference.dims() || v.components() != reference.components() ||
+             v.voxelToWorld != reference.voxelToWorld) {
+    a.outcome = Outcome::GeometryChanged;
+  } else {
+    a.valuesChanged = valuesChanged(v, reference);
+    a.outcome = a.valuesChanged == 0 ? Outcome::Identical : Outcome::Changed;
+  }
+  return a;
+}
+
 std::string flipped(std::string bytes, std::size_t at, unsigned char mask) {
   bytes[at] = static_cast<char>(static_cast<unsigned char>(bytes[at]) ^ mask);
   return bytes;
 }
 
-// Flips each offset with each mask in `file`, loads `load`, restores the file.
+// Flips each offset with each mask in `file`, sorts each load through attemptLoad(sort, named),
+// restores the file.
 Tally flipAndLoad(const std::string& loader, const std::string& region, const fs::path& file,
-                  const fs::path& load, const std::vector<std::size_t>& at,
-                  std::initializer_list<unsigned char> masks, const Volume& reference,
-                  const std::string& named) {
+                  const std::vector<std::size_t>& at, std::initializer_list<unsigned char> masks,
+                  const std::string& named, const std::function<Attempt()>& sort) {
   Tally t{loader, region};
   const std::string original = readBytes(file);
   for (std::size_t offset : at) {
@@ -170,7 +180,7 @@ Tally flipAndLoad(const std::string& loader, const std::string& region, const fs
       if (std::getenv("EASEL_FAULT_TRACE"))
         std::cout << loader << " " << region << " byte " << offset << " ^ " << int(mask)
                   << std::endl;
-      const Attempt a = loadAndCompare(load, reference, named);
+      const Attempt a = attemptLoad(sort, named);
       std::ostringstream what;
       what << "byte " << offset << " ^ 0x" << std::hex << int(mask) << std::dec << ": " << a.detail;
       if (a.outcome == Outcome::Changed) what << " (" << a.valuesChanged << " values changed)";
@@ -179,6 +189,15 @@ Tally flipAndLoad(const std::string& loader, const std::string& region, const fs
   }
   writeBytes(file, original);
   return t;
+}
+
+// flipAndLoad for a volume: each load compared with `reference`.
+Tally flipAndLoadVolume(const std::string& loader, const std::string& region, const fs::path& file,
+                        const fs::path& load, const std::vector<std::size_t>& at,
+                        std::initializer_list<unsigned char> masks, const Volume& reference,
+                        const std::string& named) {
+  return flipAndLoad(loader, region, file, at, masks, named,
+                     [&] { return compareVolume(load, reference); });
 }
 
 class FaultInjection : public ::testing::TestWithParam<VolumeSample> {};
@@ -192,19 +211,16 @@ TEST_P(FaultInjection, FlippedBytesAreRefusedOrChangeOnlyWhatTheyHit) {
 
   // Header: every byte of a short header, both a low bit (a digit becomes another) and all bits.
   std::vector<std::size_t> headerAt;
-  std::size_t headerSize = 0;
   if (files.header != files.payload) {
-    headerSize = fs::file_size(files.header);
-    headerAt = offsets(0, headerSize, 400);
+    headerAt = offsets(0, fs::file_size(files.header), 400);
   } else {
-    headerSize = files.payloadBegin + (fs::file_size(files.payload) - files.payloadEnd);
     headerAt = offsets(0, files.payloadBegin, 400);
     for (std::size_t o : offsets(files.payloadEnd, fs::file_size(files.payload), 100))
       headerAt.push_back(o);
   }
   if (!headerAt.empty()) {
-    const Tally h = flipAndLoad(sample.name, "header", files.header, files.load, headerAt,
-                                {0x01, 0xFF}, reference, named);
+    const Tally h = flipAndLoadVolume(sample.name, "header", files.header, files.load, headerAt,
+                                      {0x01, 0xFF}, reference, named);
     report(h);
     // Whatever a header flip does, it must not leave a broken or unreported volume; the
     // distinction between a wrong header that still describes a valid grid and a right one
@@ -213,22 +229,20 @@ TEST_P(FaultInjection, FlippedBytesAreRefusedOrChangeOnlyWhatTheyHit) {
   }
 
   const std::vector<std::size_t> payloadAt = offsets(files.payloadBegin, files.payloadEnd, 48);
-  const Tally p = flipAndLoad(sample.name, "voxel data", files.payload, files.load, payloadAt,
-                              {0x01, 0x10}, reference, named);
+  const Tally p = flipAndLoadVolume(sample.name, "voxel data", files.payload, files.load, payloadAt,
+                                    {0x01, 0x10}, reference, named);
   report(p);
   EXPECT_EQ(p.count(Outcome::GeometryChanged), 0)
       << sample.name << ": a voxel-data flip changed the grid";
   switch (sample.payload) {
-    case VolumeSample::Payload::Raw:
-      // One flipped byte is one voxel: the file says so, and nothing else may move.
-      EXPECT_LE(p.mostValuesChanged, 1u) << sample.name;
-      break;
     case VolumeSample::Payload::Compressed:
       // The stream's checksum (gzip CRC-32, zlib Adler-32) must catch every flip that reaches
       // the data; changed voxels would be a silently wrong study.
       EXPECT_EQ(p.count(Outcome::Changed), 0)
           << sample.name << ": compressed data changed unnoticed";
       break;
+    case VolumeSample::Payload::Raw:
+      // One flipped byte is one voxel: the file says so, and nothing else may move.
     case VolumeSample::Payload::Text:
       // A digit may become another digit (one value); a broken or split number must be refused,
       // not shift every value after it.
@@ -261,15 +275,15 @@ TEST(FaultInjectionDicom, FlipsInOneSliceAreRefusedOrChangeOnlyThatSlice) {
   ASSERT_NE(pixels, std::string::npos) << slice;
 
   const Tally h =
-      flipAndLoad("DICOM series", "header of one slice", slice, dir, offsets(0, pixels, 300),
-                  {0x01, 0xFF}, reference, dir.filename().string());
+      flipAndLoadVolume("DICOM series", "header of one slice", slice, dir, offsets(0, pixels, 300),
+                        {0x01, 0xFF}, reference, dir.filename().string());
   report(h);
   EXPECT_GT(h.count(Outcome::Refused), 0);
   // A slice whose header now says something else (its rescale) changes only with a warning.
   EXPECT_EQ(h.changedWithWarning, h.count(Outcome::Changed) + h.count(Outcome::GeometryChanged));
-  const Tally p = flipAndLoad("DICOM series", "pixel data of one slice", slice, dir,
-                              offsets(pixels, bytes.size(), 48), {0x01, 0x10}, reference,
-                              dir.filename().string());
+  const Tally p = flipAndLoadVolume("DICOM series", "pixel data of one slice", slice, dir,
+                                    offsets(pixels, bytes.size(), 48), {0x01, 0x10}, reference,
+                                    dir.filename().string());
   report(p);
   EXPECT_EQ(p.count(Outcome::GeometryChanged), 0);
   EXPECT_LE(p.mostValuesChanged, 1u);
@@ -304,41 +318,20 @@ TEST_P(FaultInjectionMesh, FlippedBytesAreRefusedOrLoadAValidMesh) {
   TempDir dir;
   const fs::path path = dir / GetParam().file;
   writeOctahedron(path, GetParam().format);
-  const std::string original = readBytes(path);
   const Mesh reference = loadMesh(path);
-  Tally t{std::string("mesh ") + GetParam().file, "whole file"};
-  for (std::size_t offset : offsets(0, original.size(), 400)) {
-    for (unsigned char mask : {0x01, 0xFF}) {
-      writeBytes(path, flipped(original, offset, mask));
-      if (std::getenv("EASEL_FAULT_TRACE"))
-        std::cout << path.filename() << " byte " << offset << " ^ " << int(mask) << std::endl;
-      Outcome o = Outcome::Failure;
-      std::string detail;
-      ::testing::internal::CaptureStderr();
-      try {
+  const Tally t = flipAndLoad(
+      std::string("mesh ") + GetParam().file, "whole file", path,
+      offsets(0, fs::file_size(path), 400), {0x01, 0xFF}, path.string(), [&] {
+        Attempt a;
         const Mesh m = loadMesh(path);
-        detail = brokenMesh(m);
-        if (detail.empty())
-          o = m.positions == reference.positions && m.triangles == reference.triangles &&
-                      m.polylines == reference.polylines && m.normals == reference.normals
-                  ? Outcome::Identical
-                  : Outcome::Changed;
-      } catch (const Error& e) {
-        if (std::string(e.what()).find(path.string()) != std::string::npos)
-          o = Outcome::Refused;
-        else
-          detail = std::string("error not naming the file: ") + e.what();
-      } catch (const std::exception& e) {
-        detail = std::string("not an easel::Error: ") + e.what();
-      }
-      const std::string printed = ::testing::internal::GetCapturedStderr();
-      if (!printed.empty()) {
-        o = Outcome::Failure;
-        detail = "printed instead of reporting: " + printed.substr(0, 200);
-      }
-      t.add(o, 0, "byte " + std::to_string(offset) + ": " + detail);
-    }
-  }
+        a.detail = brokenMesh(m);
+        if (a.detail.empty())
+          a.outcome = m.positions == reference.positions && m.triangles == reference.triangles &&
+                              m.polylines == reference.polylines && m.normals == reference.normals
+                          ? Outcome::Identical
+                          : Outcome::Changed;
+        return a;
+      });
   // A changed mesh is what the file now says (a moved vertex); only its validity can be checked.
   report(t);
 }

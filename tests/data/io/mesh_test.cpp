@@ -116,37 +116,39 @@ TEST(IoMesh, PolylinesAreKept) {
   }
 }
 
+// loadMesh(path) must throw an InputError naming `path` and holding `part`, with nothing printed.
+void expectMeshRefused(const fs::path& path, const std::string& part) {
+  ::testing::internal::CaptureStderr();
+  try {
+    loadMesh(path);
+    ADD_FAILURE() << path << " accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), path.string());
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << path;
+}
+
 TEST(IoMesh, Errors) {
   TempDir dir;
-  auto expectError = [&](const fs::path& path, const std::string& part) {
-    ::testing::internal::CaptureStderr();
-    try {
-      loadMesh(path);
-      ADD_FAILURE() << path << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.path(), path.string());
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << path;
-  };
   writeBytes(dir / "e.stl", "");
-  expectError(dir / "e.stl", "empty");
-  expectError(dir / "missing.obj", "not found");
+  expectMeshRefused(dir / "e.stl", "empty");
+  expectMeshRefused(dir / "missing.obj", "not found");
   writeBytes(dir / "m.xyz", "x");
-  expectError(dir / "m.xyz", ".stl .obj .ply .vtp .vtk");
+  expectMeshRefused(dir / "m.xyz", ".stl .obj .ply .vtp .vtk");
   writePointCloud(dir / "points.vtp");
-  expectError(dir / "points.vtp", "no polygons or lines");
+  expectMeshRefused(dir / "points.vtp", "no polygons or lines");
   writeBytes(dir / "cut.vtp", "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData>");
-  expectError(dir / "cut.vtp", "truncated");
+  expectMeshRefused(dir / "cut.vtp", "truncated");
   writeBytes(dir / "garbage.vtp", "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><broken </VTKFile>");
-  expectError(dir / "garbage.vtp", "vtkXMLPolyDataReader");
+  expectMeshRefused(dir / "garbage.vtp", "vtkXMLPolyDataReader");
   writeBytes(dir / "garbage.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 99\nend_header\n");
-  expectError(dir / "garbage.ply", "garbage.ply");
+  expectMeshRefused(dir / "garbage.ply", "garbage.ply");
 
   VtkImageSpec img;
   img.values = codedVoxels<float>(img.dims);
   writeLegacyImage(dir / "volume.vtk", img, true);
-  expectError(dir / "volume.vtk", "not a legacy VTK POLYDATA");
+  expectMeshRefused(dir / "volume.vtk", "not a legacy VTK POLYDATA");
 
   // Cell sections cut short or pointing past the points: vtkPolyDataReader 9.1 dereferences a
   // null pointer on the first (found by tests/fuzz/fuzz_mesh_file.cpp).
@@ -154,55 +156,55 @@ TEST(IoMesh, Errors) {
       "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
       "0 0 0 1 0 0 0 1 0\n";
   writeBytes(dir / "cut.vtk", head + "POLYGONS 1 2\n");
-  expectError(dir / "cut.vtk", "POLYGONS declares 2 values; found 0");
+  expectMeshRefused(dir / "cut.vtk", "POLYGONS declares 2 values; found 0");
   writeBytes(dir / "paren.vtk", head + "POLYGONS 1 4)\n3 0 1 2\n");  // found by fuzz_mesh_file
-  expectError(dir / "paren.vtk", "bad POLYGONS line 'POLYGONS 1 4)'");
+  expectMeshRefused(dir / "paren.vtk", "bad POLYGONS line 'POLYGONS 1 4)'");
   writeBytes(dir / "far.vtk", head + "POLYGONS 1 4\n3 0 1 7\n");
-  expectError(dir / "far.vtk", "indexes point 7 of 3");
+  expectMeshRefused(dir / "far.vtk", "indexes point 7 of 3");
   writeBytes(dir / "few.vtk", "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n"
                               "POINTS 3 float\n0 0 0 1 0\n");
-  expectError(dir / "few.vtk", "POINTS declares 9 values; found 5");
+  expectMeshRefused(dir / "few.vtk", "POINTS declares 9 values; found 5");
   writeBytes(dir / "v5.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\n"
                              "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\n"
                              "OFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1\n");
-  expectError(dir / "v5.vtk", "POLYGONS CONNECTIVITY declares 3 values; found 2");
+  expectMeshRefused(dir / "v5.vtk", "POLYGONS CONNECTIVITY declares 3 values; found 2");
   // vtkPolyDataReader picks the cell layout by the version line and trusts the offsets: a
   // damaged version or an offset that steps back made it crash (found by the fault-injection
   // test, tests/data/io/fault_injection_test.cpp).
   const std::string v5 = "ASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
                          "POLYGONS 3 6\nOFFSETS vtktypeint64\n";
   writeBytes(dir / "version.vtk", "# vtk DataFile Version!5.1\nt\n" + v5 + "0 3 6\nCONNECTIVITY vtktypeint64\n0 1 2 0 1 2\n");
-  expectError(dir / "version.vtk", "cannot read the version in '# vtk DataFile Version!5.1'");
+  expectMeshRefused(dir / "version.vtk", "cannot read the version in '# vtk DataFile Version!5.1'");
   writeBytes(dir / "back.vtk", "# vtk DataFile Version 5.1\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
                                "0 0 0 1 0 0 0 1 0\nPOLYGONS 4 6\nOFFSETS vtktypeint64\n0 4 2 6\n"
                                "CONNECTIVITY vtktypeint64\n0 1 2 0 1 2\n");
-  expectError(dir / "back.vtk", "OFFSETS step back at cell 1 (4 then 2)");
+  expectMeshRefused(dir / "back.vtk", "OFFSETS step back at cell 1 (4 then 2)");
   writeBytes(dir / "old.vtk", "# vtk DataFile Version 4.2\nt\n" + v5 + "0 3 6\nCONNECTIVITY vtktypeint64\n0 1 2 0 1 2\n");
-  expectError(dir / "old.vtk", "OFFSETS in a file of version below 5");
+  expectMeshRefused(dir / "old.vtk", "OFFSETS in a file of version below 5");
   // vtkOBJReader keeps a face whose vertex was never read (found by fuzz_mesh_file.cpp).
   writeBytes(dir / "face.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n");
-  expectError(dir / "face.obj", "OBJ line 3: '3' names a vertex");
+  expectMeshRefused(dir / "face.obj", "OBJ line 3: '3' names a vertex");
   writeBytes(dir / "texture.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2/3 3\n");
-  expectError(dir / "texture.obj", "0 texture coordinates");
+  expectMeshRefused(dir / "texture.obj", "0 texture coordinates");
   // An ASCII PLY record is one line of numbers (vtkPLYReader freed memory it never allocated
   // on one spread over lines; found by fuzz_mesh_file.cpp).
   const std::string plyHead =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   writeBytes(dir / "split.ply", plyHead + "0 0\n0 1 0 0\n0 1 0\n3 0 1 2\n");
-  expectError(dir / "split.ply", "record 0 has too few values on its line");
+  expectMeshRefused(dir / "split.ply", "record 0 has too few values on its line");
   writeBytes(dir / "word.ply", plyHead + "0 0 0\n1 0 0\n0 1 0\n3 0 1t 2\n");
-  expectError(dir / "word.ply", "'1t' is not a number");
+  expectMeshRefused(dir / "word.ply", "'1t' is not a number");
   writeBytes(dir / "vtab.ply", plyHead + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\v\n");
-  expectError(dir / "vtab.ply", "holds a control character");
+  expectMeshRefused(dir / "vtab.ply", "holds a control character");
   std::string misnamed = plyHead;
   misnamed.replace(misnamed.find("vertex_indices"), 14, "veptex_indices");
   writeBytes(dir / "misnamed.ply", misnamed + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  expectError(dir / "misnamed.ply", "element 'face' has no 'vertex_indices' list");
+  expectMeshRefused(dir / "misnamed.ply", "element 'face' has no 'vertex_indices' list");
   std::string binaryHeader = plyHead;
   binaryHeader[plyHead.find("face")] = '\xc0';
   writeBytes(dir / "byte.ply", binaryHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  expectError(dir / "byte.ply", "not ASCII text");
+  expectMeshRefused(dir / "byte.ply", "not ASCII text");
 }
 
 // vtkPLYReader 9.1 crashes on a vertex element that names y twice and x never (found by the
@@ -213,16 +215,7 @@ TEST(IoMesh, PlyPropertyNamedTwiceIsRefused) {
              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float y\nproperty float y\n"
              "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
              "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  ::testing::internal::CaptureStderr();
-  try {
-    loadMesh(dir / "twice.ply");
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("property 'y' appears twice in element 'vertex'"),
-              std::string::npos)
-        << e.what();
-  }
-  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  expectMeshRefused(dir / "twice.ply", "property 'y' appears twice in element 'vertex'");
 }
 
 // vtkXMLPolyDataReader 9.1 leaks what it read when the points lose their NumberOfComponents
@@ -235,14 +228,7 @@ TEST(IoMesh, VtpPointsThatAreNotThreeVectorsAreRefused) {
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "Name=\"Points\" NumbesOfComponents=\"3\"");
   writeBytes(dir / "bad.vtp", text);
-  try {
-    loadMesh(dir / "bad.vtp");
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("NumberOfComponents 1 (missing or damaged attribute?)"),
-              std::string::npos)
-        << e.what();
-  }
+  expectMeshRefused(dir / "bad.vtp", "NumberOfComponents 1 (missing or damaged attribute?)");
 }
 
 TEST(IoMesh, TruncatedFilesAreErrors) {
