@@ -14,5 +14,6 @@ void addViewCommand(CLI::App& app, int& exitCode);
 void addQualityCommand(CLI::App& app, int& exitCode);
 void addVesselnessCommand(CLI::App& app, int& exitCode);
 void addTuneVesselsCommand(CLI::App& app, int& exitCode);
+void addRegisterCommand(CLI::App& app, int& exitCode);
 
 }  // namespace easel::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   easel::app::addQualityCommand(app, exitCode);
   easel::app::addVesselnessCommand(app, exitCode);
   easel::app::addTuneVesselsCommand(app, exitCode);
+  easel::app::addRegisterCommand(app, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -29,6 +29,24 @@ namespace easel::app {
 
 namespace {
 
+// What the atlas stage did (docs/atlas-roi.md): where the transform came from, what it cost,
+// and what the regions cover.
+void printAtlasRoi(const Frame& frame) {
+  if (!frame.job.roiDeEmphasis()) return;
+  const AtlasRoiReport& r = frame.atlasReport;
+  const DistanceDeEmphasis& e = frame.job.roi.deEmphasis;
+  std::printf("regions of interest: %zu voxels of a %dx%dx%d distance grid; %s de-emphasis over "
+              "%.1f mm to %.2f\n",
+              r.regionVoxels, r.distanceDims[0], r.distanceDims[1], r.distanceDims[2],
+              deEmphasisName(e.mode), e.margin, e.floor);
+  std::printf("  transform: %s%s%s; atlas stage %.1f s (affine %.1f s, deformable %.1f s)\n",
+              r.transformSource.c_str(), r.cacheHit ? " (cache hit)" : "",
+              r.cacheMiss.empty() ? "" : (" (cache " + r.cacheMiss + ", registered now)").c_str(),
+              r.seconds, r.registration.affineSeconds, r.registration.deformableSeconds);
+  if (!r.cacheWriteError.empty())
+    std::printf("  not cached: %s\n", r.cacheWriteError.c_str());
+}
+
 struct RenderOptions {
   std::string input;
   std::string output;
@@ -157,6 +175,7 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
       if (frame.job.nmd) printNmd(*frame.job.nmd, frame.nmdCache.lastUpdate());
       if (frame.job.boundary) printBoundaryAware(*frame.job.boundary);
       printVesselShift(frame);
+      printAtlasRoi(frame);
       std::printf("variants compiled:\n");
       for (const auto& v : raycaster.compiledVariants()) std::printf("  %s\n", v.c_str());
       printAllocations();

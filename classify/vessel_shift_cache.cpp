@@ -7,6 +7,7 @@
 #include <system_error>
 #include <vector>
 
+#include "classify/fnv_hash.h"
 #include "data/error.h"
 #include "data/file_replace.h"
 
@@ -16,26 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr char kMagic[8] = {'E', 'S', 'L', 'S', 'H', 'F', 'T', '1'};
-
-class Fnv {
- public:
-  void bytes(const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ b[i]) * 1099511628211ull;
-  }
-  template <class T>
-  void value(const T& v) {
-    bytes(&v, sizeof v);
-  }
-  void text(const std::string& s) {
-    value(s.size());
-    bytes(s.data(), s.size());
-  }
-  std::uint64_t result() const { return h_; }
-
- private:
-  std::uint64_t h_ = 14695981039346656037ull;
-};
 
 // The file layout: magic, key, dims (3 int32), voxelToWorld (16 double), count (uint64),
 // checksum of the payload (uint64), payload (count float32). Native byte order: a cache is
@@ -67,14 +48,7 @@ fs::path cacheDirectory() {
 std::uint64_t vesselShiftKey(const Volume& v, const Widget& w, const VesselTuning& t) {
   Fnv f;
   f.text("vessel-shift v1");
-  f.bytes(v.data(), v.byteSize());
-  f.value(v.dims());
-  f.value(v.type());
-  f.value(v.components());
-  f.value(v.rescaleSlope);
-  f.value(v.rescaleIntercept);
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) f.value(v.voxelToWorld[c][r]);
+  hashVolume(f, v);
   f.value(w.shape);
   f.value(w.p);
   for (const OpacityPoint& p : w.opacityPoints) f.value(p);

@@ -8,6 +8,7 @@ add_library(easel_data
   image.cpp
   file_replace.cpp
   host_memory.cpp
+  deemphasis.cpp
   volume_report.cpp
   histogram.cpp
   histogram_cache.cpp

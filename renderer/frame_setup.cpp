@@ -151,6 +151,7 @@ Frame prepareFrame(const Scene& scene, const FunctionAdjustment& adjust,
   setTransferFunction(f.job, f.transferFunction);
   updateConditions(f);
   updateVesselShift(f, progress);
+  updateAtlasRoi(f, progress);
   f.job.checkSupported();
   return f;
 }
@@ -203,6 +204,18 @@ void updateVesselShift(Frame& frame, const Progress& progress) {
     frame.shiftStats = tuned.stats;
     vs.field = std::make_shared<const ScalarGrid>(std::move(tuned.shift));
   }
+}
+
+void updateAtlasRoi(Frame& frame, const Progress& progress) {
+  RenderJob& job = frame.job;
+  job.roi = RoiJob();
+  frame.atlasReport = AtlasRoiReport();
+  const VolumeEntry& entry = frame.scene.volumes.at(std::size_t(frame.entry));
+  if (!entry.atlas.enabled) return;
+  const std::string where = entry.where.empty() ? frame.scene.path : entry.where;
+  AtlasRoi roi = computeAtlasRoi(*job.volume, entry.atlas, where, progress, &frame.atlasReport);
+  job.roi.distance = std::move(roi.distance);
+  job.roi.deEmphasis = entry.atlas.deEmphasis;
 }
 
 void setSpatialConditions(Frame& frame, SpatialConditions conditions) {

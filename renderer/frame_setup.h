@@ -10,6 +10,7 @@
 #include "data/scene/scene.h"
 #include "classify/nmd_cache.h"
 #include "classify/progress.h"
+#include "classify/registration/atlas_roi.h"
 #include "classify/vessel_shift_cache.h"
 #include "data/volume.h"
 #include "renderer/render_job.h"
@@ -57,6 +58,8 @@ struct Frame {
   std::string shiftSource;  // the field file, or the cache file
   ShiftCacheReport shiftCache;
   VesselShiftStats shiftStats;
+  // Regions of interest (updateAtlasRoi): how the atlas was registered and what it covers.
+  AtlasRoiReport atlasReport;
 };
 
 // Recomputes (only what changed of) the job's neighbourhood meta-data for its function, and
@@ -69,6 +72,10 @@ void updateBoundaryAware(Frame& frame);
 // read from its file, or tuned for the function's vessel widget (through the disk cache unless
 // the entry turns it off). Call after changing the function or the entry's shift settings.
 void updateVesselShift(Frame& frame, const Progress& progress = {});
+// The job's regions of interest for its volume entry's "atlas" (none without one): the atlas
+// registered to the volume (or its transform file, or the disk cache), its regions' signed
+// distances, and the entry's de-emphasis. Call after changing the entry's atlas settings.
+void updateAtlasRoi(Frame& frame, const Progress& progress = {});
 // A shift field file as a grid: one finite scalar per voxel, |shift| <= 1e5 HU, else
 // InputError naming the file.
 ScalarGrid loadShiftField(const std::string& path);

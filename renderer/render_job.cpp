@@ -23,6 +23,10 @@ glm::dmat4 VesselShiftJob::volumeToField(const Volume& v) const {
   return glm::inverse(field->voxelToWorld) * v.voxelToWorld;
 }
 
+glm::dmat4 RoiJob::volumeToDistance(const Volume& v) const {
+  return glm::inverse(distance->voxelToWorld) * v.voxelToWorld;
+}
+
 glm::dvec2 VesselShiftJob::range() const {
   if (!field) return glm::dvec2(0.0);
   if (rangeField_ != field) {
@@ -114,6 +118,18 @@ void RenderJob::checkSupported() const {
   if (conditioned()) checkConditions(name);
   if (boundaryAware()) checkBoundaryAware(name);
   if (shifted()) checkVesselShift(name);
+  if (roiDeEmphasis()) checkRoi(name);
+}
+
+void RenderJob::checkRoi(const std::string& name) const {
+  if (settings.classification == Classification::PreIntegrated)
+    throw Error("regions of interest de-emphasise each sample before opacity correction; "
+                "pre-integrated segments are corrected already: use classification \"post\" "
+                "or \"pre\" with " + name);
+  if (const std::string why = roi.deEmphasis.problem(); !why.empty())
+    throw Error("region-of-interest de-emphasis: " + why);
+  if (roi.distance->count() == 0)
+    throw Error("region-of-interest de-emphasis has an empty distance grid");
 }
 
 void RenderJob::checkChannels(const std::string& name) const {

@@ -18,6 +18,7 @@
 //    reconstructed physical value, the gradient mapped to world by the inverse transpose;
 //  - front-to-back compositing, early termination at `earlyTermination`, then the background.
 #include "data/camera.h"
+#include "data/deemphasis.h"
 #include "data/scene/scene.h"
 #include "data/volume.h"
 #include "classify/boundary_aware.h"
@@ -57,6 +58,17 @@ struct VesselShiftJob {
   mutable glm::dvec2 fieldRange_{0.0};
 };
 
+// Anatomical regions of interest (docs/atlas-roi.md): every sample is de-emphasised by its
+// signed distance to the chosen atlas regions, read trilinearly from `distance` (mm on its own
+// lattice, clamped to its edges), after classification and spatial conditions and before
+// opacity correction.
+struct RoiJob {
+  std::shared_ptr<const ScalarGrid> distance;  // null: no regions of interest
+  DistanceDeEmphasis deEmphasis;
+  // The distance grid's index at the volume's index p.
+  glm::dmat4 volumeToDistance(const Volume& volume) const;
+};
+
 struct RenderJob {
   const Volume* volume = nullptr;
   // The function: analytic evaluation, 2D tables and pre-integration need it. A job built from
@@ -75,6 +87,9 @@ struct RenderJob {
   std::shared_ptr<const BoundaryAwareData> boundary;
 
   VesselShiftJob vesselShift;
+  RoiJob roi;
+
+  bool roiDeEmphasis() const { return roi.distance != nullptr; }
 
   bool boundaryAware() const { return settings.reconstruction == Reconstruction::BoundaryAware; }
   // Whether frames read the shift field: strength 0 without colour coding is the plain function,
@@ -107,7 +122,7 @@ struct RenderJob {
   // after a boundary-aware feature's validity, and where no table holds corrected opacities.
   bool correctsPerSample() const {
     return opacityPerSample() || analyticEvaluation() || conditioned() || boundaryAware() ||
-           shifted();
+           shifted() || roiDeEmphasis();
   }
   // The table both renderers sample: opacities corrected per entry for this step, unless the
   // correction happens per sample.
@@ -132,7 +147,9 @@ struct RenderJob {
   // with the NMD of their materials over this volume; boundary-aware reconstruction other than
   // post-classified and trilinear, or without its features' support over this volume; vessel
   // shifts other than post-classified through tables of a 1D function without conditions or
-  // boundary-aware reconstruction, or naming no drawn 1D widget.
+  // boundary-aware reconstruction, or naming no drawn 1D widget; regions of interest with
+  // pre-integrated classification (its segments are corrected for the step already) or
+  // settings outside their ranges.
   void checkSupported() const;
 
  private:
@@ -140,6 +157,7 @@ struct RenderJob {
   void checkConditions(const std::string& name) const;
   void checkBoundaryAware(const std::string& name) const;
   void checkVesselShift(const std::string& name) const;
+  void checkRoi(const std::string& name) const;
 };
 
 // The job for the table resolution in `settings`: bakes `tf` (1D functions) and keeps it.

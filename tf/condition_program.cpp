@@ -76,11 +76,6 @@ double opacityScale(const ConditionProgram& program, double c) {
              : program.minOpacity + (1.0 - program.minOpacity) * c;
 }
 
-glm::dvec3 desaturate(const glm::dvec3& rgb, double c) {
-  const double grey = glm::dot(rgb, kLuminance);
-  return glm::dvec3(grey) + (rgb - glm::dvec3(grey)) * c;
-}
-
 void deEmphasise(const ConditionProgram& program, double c, glm::dvec3& rgb, double& alpha) {
   alpha *= opacityScale(program, c);
   if (program.mode != DeEmphasis::Opacity) rgb = desaturate(rgb, c);

@@ -50,13 +50,10 @@ struct ConditionProgram {
 };
 
 double conditionRamp(double v, double lo, double hi);
-// Luminance weights (Rec. 709) that saturation de-emphasis greys towards.
-inline constexpr glm::dvec3 kLuminance{0.2126, 0.7152, 0.0722};
 // The two halves of the de-emphasis by the condition factor c in [0, 1]: the opacity scale,
-// mix(minOpacity, 1, c) (1 in saturation mode), and the move of a colour towards its grey
-// (linear in the colour, so premultiplied sums take it too; applied unless in opacity mode).
+// mix(minOpacity, 1, c) (1 in saturation mode), and desaturate (data/deemphasis.h; applied
+// unless in opacity mode).
 double opacityScale(const ConditionProgram& program, double c);
-glm::dvec3 desaturate(const glm::dvec3& rgb, double c);
 // The de-emphasis stage on one widget's contribution: both halves as the program's mode says.
 void deEmphasise(const ConditionProgram& program, double c, glm::dvec3& rgb, double& alpha);
 

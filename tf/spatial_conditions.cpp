@@ -9,25 +9,6 @@
 
 namespace easel {
 
-const char* deEmphasisName(DeEmphasis m) {
-  switch (m) {
-    case DeEmphasis::Opacity:
-      return "opacity";
-    case DeEmphasis::Saturation:
-      return "saturation";
-    case DeEmphasis::Both:
-      return "both";
-  }
-  return "opacity";
-}
-
-bool deEmphasisFromName(const std::string& name, DeEmphasis* out) {
-  const auto m = enumFromName(
-      name, {DeEmphasis::Opacity, DeEmphasis::Saturation, DeEmphasis::Both}, deEmphasisName);
-  if (m) *out = *m;
-  return m.has_value();
-}
-
 const char* conditionAndName(ConditionAnd a) { return a == ConditionAnd::Min ? "min" : "product"; }
 
 bool conditionAndFromName(const std::string& name, ConditionAnd* out) {

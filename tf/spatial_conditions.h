@@ -7,17 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "data/deemphasis.h"
 #include "tf/spatial_rules.h"
 
 namespace easel {
 
-// How a widget's sample is de-emphasised where its condition c in [0, 1] is not met:
-//  - Opacity:    alpha' = alpha * mix(minOpacity, 1, c) (context stays visible at minOpacity);
-//  - Saturation: rgb' = mix(luminance(rgb), rgb, c) (context stays, grey);
-//  - Both.
-enum class DeEmphasis { Opacity, Saturation, Both };
-const char* deEmphasisName(DeEmphasis m);  // "opacity", "saturation", "both"
-bool deEmphasisFromName(const std::string& name, DeEmphasis* out);
+// A widget's sample is de-emphasised where its condition c in [0, 1] is not met, by
+// data/deemphasis.h's forms: the opacity scaled by mix(minOpacity, 1, c) (context stays visible
+// at minOpacity), and/or the colour moved towards its grey.
 
 // How `and` combines its terms' factors: the minimum (default: a clause is as satisfied as its
 // least satisfied term) or the product (partial satisfaction of several terms compounds).

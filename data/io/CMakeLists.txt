@@ -4,3 +4,5 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/readers.cmake)   # volume + mesh files, imag
 include(${CMAKE_CURRENT_SOURCE_DIR}/dicom.cmake)     # DICOM series
 # volume files out (NIfTI)
 target_sources(easel_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/write_volume.cpp)
+# atlas label names (JSON)
+target_sources(easel_data PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/label_names.cpp)

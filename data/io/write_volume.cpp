@@ -69,9 +69,14 @@ void requireWritableVolume(const Volume& v, const fs::path& path) {
   const auto& d = v.dims();
   if (v.voxelCount() == 0 || v.byteSize() == 0 || d[0] <= 0 || d[1] <= 0 || d[2] <= 0)
     refuse(path, "the volume is empty");
-  if (v.components() != 1)
+  if (v.components() > 4)
     refuse(path, "the volume has " + std::to_string(v.components()) +
-                     " components per voxel; only single-component volumes can be written");
+                     " components per voxel; at most 4 can be written");
+  // NIfTI has one scl_slope/scl_inter for all components.
+  for (int c = 1; c < v.components(); ++c)
+    if (v.slopeOf(c) != v.slopeOf(0) || v.interceptOf(c) != v.interceptOf(0))
+      refuse(path, "channel " + v.channelName(c) +
+                       " has its own rescale; NIfTI holds one for all components");
   for (int a = 0; a < 3; ++a)
     if (d[a] > kNifti1MaxDim)
       refuse(path, "dimension " + std::to_string(a) + " is " + std::to_string(d[a]) +
@@ -161,16 +166,17 @@ vtkSmartPointer<vtkImageData> vtkImageOf(const Volume& v, bool reverseSlices) {
   image->SetOrigin(0.0, 0.0, 0.0);
   auto array =
       vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkTypeOf(v.type())));
-  array->SetNumberOfComponents(1);
+  array->SetNumberOfComponents(v.components());
   array->SetName("scalars");
-  const vtkIdType count = vtkIdType(v.voxelCount());
+  const vtkIdType count = vtkIdType(v.voxelCount()) * v.components();
   if (!reverseSlices) {
     // The writer only reads the voxels; save = 1 keeps VTK from freeing the Volume's buffer.
     array->SetVoidArray(const_cast<std::byte*>(v.data()), count, 1);
   } else {
-    array->SetNumberOfTuples(count);
+    array->SetNumberOfTuples(vtkIdType(v.voxelCount()));
     auto* out = static_cast<std::byte*>(array->GetVoidPointer(0));
-    const std::size_t slice = std::size_t(d[0]) * std::size_t(d[1]) * voxelTypeSize(v.type());
+    const std::size_t slice = std::size_t(d[0]) * std::size_t(d[1]) *
+                              std::size_t(v.components()) * voxelTypeSize(v.type());
     for (int k = 0; k < d[2]; ++k)
       std::memcpy(out + std::size_t(k) * slice, v.data() + std::size_t(d[2] - 1 - k) * slice,
                   slice);

@@ -7,7 +7,8 @@
 
 namespace easel {
 
-// NIfTI-1 (.nii, or gzip-compressed .nii.gz), single-component U8, I16, U16 or F32 volumes.
+// NIfTI-1 (.nii, or gzip-compressed .nii.gz), U8, I16, U16 or F32 volumes of 1 to 4 components
+// per voxel (interleaved, NIfTI's dim[5]; one rescale for all of them, as NIfTI has one).
 //
 // Voxels: the stored values, verbatim and in the Volume's own order (x fastest; slice 0 first),
 // with rescaleSlope/rescaleIntercept in scl_slope/scl_inter, so loadVolume() gives back the same
@@ -30,7 +31,7 @@ namespace easel {
 // the target, so an existing file is either replaced whole or left as it was.
 //
 // Refused with easel::Error: an unknown extension (the message lists the supported ones), an
-// empty volume, several components per voxel, a dimension above NIfTI-1's 32767, a zero or
+// empty volume, more than 4 components or channels with different rescales, a dimension above NIfTI-1's 32767, a zero or
 // non-finite rescale slope, a degenerate voxelToWorld, a missing or unwritable target
 // directory, a target that is a directory, and a target that is the volume's own input file
 // (Volume::source, compared after resolving links and relative paths).

@@ -128,6 +128,7 @@ std::string sceneDifference(const Scene& a, const Scene& b) {
     d(p + "weight", x.weight, y.weight);
     if (!x.phantom.empty()) d(p + "phantom options", x.phantomOptions, y.phantomOptions);
     d(p + "vessel_shift", x.vesselShift, y.vesselShift);
+    d(p + "atlas", x.atlas, y.atlas);
     d(p + "channels", x.channels, y.channels);
     d(p + "dual_energy", std::tie(x.dualEnergy, x.lowSeries, x.highSeries),
       std::tie(y.dualEnergy, y.lowSeries, y.highSeries));

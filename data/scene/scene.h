@@ -19,6 +19,7 @@
 #include "data/json/json_locator.h"
 #include "data/phantom/phantom_options.h"
 #include "data/scene/reconstruction.h"
+#include "data/scene/atlas_settings.h"
 #include "data/scene/vessel_settings.h"
 
 namespace easel {
@@ -120,6 +121,7 @@ struct VolumeEntry {
   bool visible = true;                  // hidden volumes are not loaded or drawn
   double weight = 1.0;                  // fused scenes: scales the volume's sample opacity, [0, 1]
   VesselShiftSettings vesselShift;      // "vessel_shift": local shifts of its vessel widget
+  AtlasRoiSettings atlas;               // "atlas": regions of interest from a registered atlas
   // Multi-channel volumes (docs/dual-energy.md). "channels": files on one grid, instead of
   // "file"/"phantom"; "dual_energy": "file" is a DICOM folder holding a dual-energy pair (the
   // two series found by kV and frame of reference, or named by low_series / high_series).

@@ -77,6 +77,7 @@ class Reader : private JsonFields {
   RenderSettings render(const Json& j, const std::string& pointer) const;
   BoundaryAwareSettings boundaryAware(const Json& j, const std::string& pointer) const;
   VesselShiftSettings vesselShift(const Json& j, const std::string& pointer) const;
+  AtlasRoiSettings atlas(const Json& j, const std::string& pointer) const;
   VesselTuning vesselTuning(const Json& j, const std::string& pointer) const;
   VesselnessOptions vesselness(const Json& j, const std::string& pointer) const;
   void checkPreset(const std::string& name, const std::string& pointer, const Scene* scene) const;
@@ -103,7 +104,7 @@ VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
   checkKeys(j, pointer,
             {"file", "phantom", "series", "transform", "transfer_function", "visible", "weight",
              "dims", "spacing", "seed", "noise_hu", "contrast", "psf_sigma", "vessel_shift",
-             "channels", "dual_energy", "tf_channels"});
+             "channels", "dual_energy", "tf_channels", "atlas"});
   VolumeEntry v;
   v.where = where(pointer);
   const Json* file = member(j, "file");
@@ -212,6 +213,7 @@ VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
   if (const Json* w = member(j, "weight")) v.weight = number(*w, at(pointer, "weight"), {0.0, 1.0});
   if (const Json* s = member(j, "vessel_shift"))
     v.vesselShift = vesselShift(*s, at(pointer, "vessel_shift"));
+  if (const Json* a = member(j, "atlas")) v.atlas = atlas(*a, at(pointer, "atlas"));
   if (const Json* t = member(j, "transfer_function")) {
     v.transferFunction = string(*t, at(pointer, "transfer_function"));
     v.transferFunctionWhere = where(at(pointer, "transfer_function"));
@@ -378,6 +380,87 @@ VesselShiftSettings Reader::vesselShift(const Json& j, const std::string& pointe
   if (const Json* t = member(j, "tuning")) v.tuning = vesselTuning(*t, at(pointer, "tuning"));
   if (const std::string p = v.problem(); !p.empty()) fail(pointer, p);
   return v;
+}
+
+AtlasRoiSettings Reader::atlas(const Json& j, const std::string& pointer) const {
+  expectObject(j, pointer);
+  checkKeys(j, pointer, {"template", "labels", "names", "regions", "registration", "deemphasis"});
+  AtlasRoiSettings a;
+  a.enabled = true;
+  const Json* t = member(j, "template");
+  if (!t) fail(pointer, "needs 'template': the atlas image registered to the volume");
+  a.templateFile = path(*t, at(pointer, "template"));
+  const std::string lp = at(pointer, "labels");
+  const Json* labels = member(j, "labels");
+  if (!labels) fail(pointer, "needs 'labels': the atlas label volume(s) on the template's grid");
+  if (labels->is_string()) {
+    a.labels.push_back({path(*labels, lp), fs::path(labels->get<std::string>()).stem().stem().string()});
+  } else {
+    if (!labels->is_array() || labels->empty())
+      fail(lp, "expected a file or a list of files / {\"file\", \"key\"}, got " + describeJson(*labels));
+    for (std::size_t i = 0; i < labels->size(); ++i) {
+      const Json& l = (*labels)[i];
+      const std::string ip = JsonLocator::child(lp, i);
+      AtlasLabelFile f;
+      if (l.is_string()) {
+        f.file = path(l, ip);
+      } else {
+        expectObject(l, ip);
+        checkKeys(l, ip, {"file", "key"});
+        const Json* file = member(l, "file");
+        if (!file) fail(ip, "needs 'file'");
+        f.file = path(*file, at(ip, "file"));
+        if (const Json* k = member(l, "key")) f.key = string(*k, at(ip, "key"));
+      }
+      if (f.key.empty()) f.key = fs::path(f.file).stem().stem().string();
+      a.labels.push_back(f);
+    }
+  }
+  if (const Json* n = member(j, "names")) a.names = path(*n, at(pointer, "names"));
+  const std::string rp = at(pointer, "regions");
+  const Json* regions = member(j, "regions");
+  if (!regions) fail(pointer, "needs 'regions': the label names or numbers of interest");
+  if (!regions->is_array() || regions->empty())
+    fail(rp, "expected a list of label names or numbers, got " + describeJson(*regions));
+  for (std::size_t i = 0; i < regions->size(); ++i) {
+    const Json& r = (*regions)[i];
+    if (r.is_number_unsigned())
+      a.regions.push_back(std::to_string(r.get<std::uint64_t>()));
+    else
+      a.regions.push_back(string(r, JsonLocator::child(rp, i)));
+  }
+  if (const Json* r = member(j, "registration")) {
+    const std::string p = at(pointer, "registration");
+    expectObject(*r, p);
+    checkKeys(*r, p, {"method", "affine", "levels", "iterations", "transform", "cache"});
+    if (const Json* m = member(*r, "method"))
+      a.method = named(*m, at(p, "method"), "registration method", registrationMethodFromName,
+                       {"demons", "morphons"});
+    if (const Json* b = member(*r, "affine")) a.affine = boolean(*b, at(p, "affine"));
+    if (const Json* l = member(*r, "levels")) a.levels = int(integer(*l, at(p, "levels"), 0, 12));
+    if (const Json* n = member(*r, "iterations"))
+      a.iterations = int(integer(*n, at(p, "iterations"), 0, 10000));
+    if (const Json* f = member(*r, "transform")) a.transform = path(*f, at(p, "transform"));
+    if (const Json* c = member(*r, "cache")) a.cache = boolean(*c, at(p, "cache"));
+  }
+  if (const Json* d = member(j, "deemphasis")) {
+    const std::string p = at(pointer, "deemphasis");
+    expectObject(*d, p);
+    checkKeys(*d, p, {"margin_mm", "floor", "mode"});
+    if (const Json* m = member(*d, "margin_mm"))
+      a.deEmphasis.margin = number(*m, at(p, "margin_mm"), {0.0, 1000.0});
+    if (const Json* f = member(*d, "floor")) a.deEmphasis.floor = number(*f, at(p, "floor"), {0.0, 1.0});
+    if (const Json* m = member(*d, "mode")) {
+      const std::string mp = at(p, "mode");
+      const std::string name = string(*m, mp);
+      if (!deEmphasisFromName(name, &a.deEmphasis.mode))
+        fail(mp, "unknown de-emphasis mode '" + name + "'" +
+                     suggestion(name, {"opacity", "saturation", "both"}) +
+                     " (known: opacity, saturation, both)");
+    }
+  }
+  if (const std::string p = a.problem(); !p.empty()) fail(pointer, p);
+  return a;
 }
 
 VesselTuning Reader::vesselTuning(const Json& j, const std::string& pointer) const {

@@ -80,6 +80,36 @@ Json vesselShiftJson(const VesselShiftSettings& v, const fs::path& baseDir, bool
   return e;
 }
 
+Json atlasJson(const AtlasRoiSettings& a, const fs::path& baseDir, bool absolutize) {
+  Json e;
+  e["template"] = relativePath(a.templateFile, baseDir, absolutize);
+  Json labels = Json::array();
+  for (const AtlasLabelFile& l : a.labels)
+    labels.push_back({{"file", relativePath(l.file, baseDir, absolutize)}, {"key", l.key}});
+  e["labels"] = labels;
+  if (!a.names.empty()) e["names"] = relativePath(a.names, baseDir, absolutize);
+  Json regions = Json::array();
+  for (const std::string& r : a.regions) {
+    const bool number = !r.empty() && r.find_first_not_of("0123456789") == std::string::npos;
+    if (number)
+      regions.push_back(std::stoull(r));
+    else
+      regions.push_back(r);
+  }
+  e["regions"] = regions;
+  Json reg = {{"method", registrationMethodName(a.method)},
+              {"affine", a.affine},
+              {"levels", a.levels},
+              {"iterations", a.iterations},
+              {"cache", a.cache}};
+  if (!a.transform.empty()) reg["transform"] = relativePath(a.transform, baseDir, absolutize);
+  e["registration"] = reg;
+  e["deemphasis"] = {{"margin_mm", a.deEmphasis.margin},
+                     {"floor", a.deEmphasis.floor},
+                     {"mode", deEmphasisName(a.deEmphasis.mode)}};
+  return e;
+}
+
 Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
   Json j;
   j["version"] = s.version;
@@ -119,6 +149,7 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
     if (!v.visible) e["visible"] = false;
     if (v.weight != 1.0) e["weight"] = v.weight;
     if (v.vesselShift.enabled) e["vessel_shift"] = vesselShiftJson(v.vesselShift, baseDir, absolutize);
+    if (v.atlas.enabled) e["atlas"] = atlasJson(v.atlas, baseDir, absolutize);
     volumes.push_back(e);
   }
   j["volumes"] = volumes;

@@ -43,6 +43,10 @@ FusedFrame prepareFusedFrame(const Scene& scene) {
       throw Error((e.where.empty() ? scene.path : e.where) +
                   ": vessel shifts are drawn by the single-volume renderer; a fused scene "
                   "cannot apply them yet (remove \"vessel_shift\" or render the volume alone)");
+    if (e.atlas.enabled)
+      throw Error((e.where.empty() ? scene.path : e.where) +
+                  ": atlas regions of interest are drawn by the single-volume renderer; a fused "
+                  "scene cannot apply them yet (remove \"atlas\" or render the volume alone)");
     f.volumes.push_back(std::make_unique<Volume>(loadSceneVolume(e)));
     FusedVolume fv;
     fv.volume = f.volumes.back().get();

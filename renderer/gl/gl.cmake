@@ -29,6 +29,6 @@ add_library(easel_renderer STATIC
 target_include_directories(easel_renderer PUBLIC ${EASEL_ROOT})
 target_link_libraries(easel_renderer
   # GLFW is public: the viewer drives the window returned by Context::window().
-  PUBLIC easel_data easel_tf easel_glad PkgConfig::GLFW
+  PUBLIC easel_data easel_tf easel_registration easel_glad PkgConfig::GLFW
   PRIVATE PkgConfig::EGL PkgConfig::OSMESA)
 easel_warnings(easel_renderer)

@@ -140,6 +140,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   conditions_.prepare(job, key, conditions, p);
   boundary_.prepare(job, key, p);  // after the conditions: both use the NMD grid fields
   shift_.prepare(job, key, p);
+  roi_.prepare(job, key, p);
   p.valueMap = vu.gpu.valueMap;
   const double dt = job.worldStep();
   p.march = glm::vec4(float(dt), float(job.stepInUnits()), float(s.earlyTermination),
@@ -160,6 +161,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   conditions_.bind(key);
   boundary_.bind(key);
   shift_.bind(key);
+  roi_.bind(key);
   if (key.emptySpaceSkipping) glBindTextureUnit(2, vu.occupancy.id());
   output_.bind(s.width, s.height);
   const double dispatchMs = output_.dispatch();

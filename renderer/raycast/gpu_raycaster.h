@@ -14,6 +14,7 @@
 #include "renderer/gl/objects.h"
 #include "renderer/raycast/boundary_upload.h"
 #include "renderer/raycast/condition_upload.h"
+#include "renderer/raycast/roi_upload.h"
 #include "renderer/raycast/shift_upload.h"
 #include "renderer/raycast/frame_output.h"
 #include "renderer/raycast/shader_key.h"
@@ -67,6 +68,7 @@ class GpuRaycaster {
   ConditionUpload conditions_;
   BoundaryUpload boundary_;
   ShiftUpload shift_;
+  RoiUpload roi_;
   FrameOutput output_{"raycast"};
   gl::Buffer params_;
 };

@@ -6,6 +6,8 @@ target_sources(easel_renderer PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/condition_upload.cpp
   ${CMAKE_CURRENT_LIST_DIR}/boundary_upload.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shift_upload.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/field_texture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/roi_upload.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frame_output.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gpu_raycaster.cpp
   ${CMAKE_CURRENT_LIST_DIR}/probe.cpp)

@@ -30,8 +30,10 @@ struct alignas(16) RaycastParams {
   glm::vec4 boundaryBands;
   glm::mat4 shiftMap;
   glm::vec4 shiftParams;
+  glm::mat4 roiMap;
+  glm::vec4 roiParams;
 };
-// 3 mat4 + 16 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
-static_assert(sizeof(RaycastParams) == 3 * 64 + 21 * 16, "std140 layout of RaycastParams");
+// 4 mat4 + 17 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
+static_assert(sizeof(RaycastParams) == 4 * 64 + 22 * 16, "std140 layout of RaycastParams");
 
 }  // namespace easel

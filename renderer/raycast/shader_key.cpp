@@ -46,6 +46,11 @@ std::map<std::string, std::string> ShaderKey::defines() const {
     if (deEmphasis != DeEmphasis::Opacity) d["DEEMPHASIS_SATURATION"] = "1";
     if (conditionProduct) d["CONDITION_AND_PRODUCT"] = "1";
   }
+  if (roi) {
+    d["ROI_DISTANCE"] = "1";
+    if (roiDeEmphasis != DeEmphasis::Saturation) d["ROI_OPACITY"] = "1";
+    if (roiDeEmphasis != DeEmphasis::Opacity) d["ROI_SATURATION"] = "1";
+  }
   if (classification == Classification::Pre) d["CLASSIFY_PRE"] = "1";
   if (classification == Classification::PreIntegrated) d["CLASSIFY_PREINTEGRATED"] = "1";
   if (tfUsesGradient) d["TF_USES_GRADIENT"] = "1";
@@ -74,6 +79,7 @@ std::string ShaderKey::name() const {
   if (conditionRules > 0)
     n += "-rules" + std::to_string(conditionRules) + "-nmd" + std::to_string(nmdChannels) + "-" +
          deEmphasisName(deEmphasis) + (conditionProduct ? "-product" : "");
+  if (roi) n += std::string("-roi-") + deEmphasisName(roiDeEmphasis);
   if (classification != Classification::Post) n += std::string("-") + classificationName(classification);
   if (tfUsesGradient) n += "-gradient";
   if (twoChannels) n += separateChannels ? "-channels2-separate" : "-channels2";
@@ -124,6 +130,8 @@ ShaderKey shaderKeyFor(const RenderJob& job) {
   } else {
     k.tfSource = tf.is2D() ? TfSource::Table2D : TfSource::Table1D;
   }
+  k.roi = job.roiDeEmphasis();
+  if (k.roi) k.roiDeEmphasis = job.roi.deEmphasis.mode;
   // Paths that combine contributions in the shader (no baked table) combine by the TF's rule.
   const bool table = k.tfSource == TfSource::Table1D || k.tfSource == TfSource::Table2D;
   k.additive = !table && tf.combineRule() == CombineRule::Additive;

@@ -41,6 +41,9 @@ struct ShaderKey {
   bool wideTent = false;  // the wide kernel is the tent (else the Gaussian)
   bool wideFootprint4 = false;  // over 4^3 voxels (else the 3^3 nearest)
   bool shiftColour = false;     // shift tables: the vessel widget coloured by the local shift
+  // Regions of interest: samples de-emphasised by their distance to them (any TF source).
+  bool roi = false;
+  DeEmphasis roiDeEmphasis = DeEmphasis::Opacity;
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
@@ -48,7 +51,8 @@ struct ShaderKey {
     return std::tie(kernel, shading, emptySpaceSkipping, opacityPerSample, tfSource,
                     classification, tfUsesGradient, twoChannels, separateChannels, additive,
                     widgetShapes, conditionRules, nmdChannels, deEmphasis, conditionProduct,
-                    boundaryFeatures, wideTent, wideFootprint4, shiftColour);
+                    boundaryFeatures, wideTent, wideFootprint4, shiftColour, roi,
+                    roiDeEmphasis);
   }
 };
 

@@ -41,6 +41,7 @@ struct Prepared {
   std::optional<BoundaryAwareReference> boundary;  // boundary-aware reconstruction
   std::optional<ShiftTables> shift;  // vessel shifts
   glm::dmat4 volumeToField{1.0};     // vessel shifts: volume index -> field index
+  glm::dmat4 volumeToDistance{1.0};  // regions of interest: volume index -> distance index
   glm::dmat4 worldToIndex;
   glm::dmat3 gradientToWorld;  // inverse transpose of the linear part: index gradient -> world
   double dt;
@@ -72,6 +73,7 @@ Prepared prepare(const RenderJob& job) {
     p.shift = job.shiftTables();
     p.volumeToField = job.vesselShift.volumeToField(*job.volume);
   }
+  if (job.roiDeEmphasis()) p.volumeToDistance = job.roi.volumeToDistance(*job.volume);
   if (p.table2D) p.lut2D = job.classificationTable2D();
   else if (!p.analytic && !job.groupTables() && !p.shift) p.lut = job.classificationTable();
   if (s.classification == Classification::PreIntegrated) {
@@ -152,6 +154,19 @@ glm::dvec4 boundaryAwareSample(const RenderJob& job, const Prepared& prep, const
   return mixer.result();
 }
 
+// Regions of interest: the sample de-emphasised by its distance to them (after conditions,
+// before opacity correction, as shaders/classify/roi.glsl).
+glm::dvec4 roiDeEmphasised(const RenderJob& job, const Prepared& prep, const glm::dvec3& p,
+                           glm::dvec4 c) {
+  if (!job.roiDeEmphasis() || !(c.a > 0.0)) return c;
+  const double d = sampleTrilinear(*job.roi.distance,
+                                   glm::dvec3(prep.volumeToDistance * glm::dvec4(p, 1.0)));
+  glm::dvec3 rgb(c);
+  double a = c.a;
+  job.roi.deEmphasis.apply(d, rgb, a);
+  return glm::dvec4(rgb, a);
+}
+
 RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
                 const SampleObserver* observer = nullptr) {
   const Volume& vol = *job.volume;
@@ -204,6 +219,7 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
         c = classifyAt(job, prep, p, value, prep.usesGradient ? glm::length(gw) : second);
       }
     }
+    c = roiDeEmphasised(job, prep, p, c);
     const double a = prep.perSample ? correctedOpacity(c.a, prep.stepInUnits) : c.a;
     if (a <= 0.0) continue;
     glm::dvec3 rgb(c);
@@ -239,6 +255,7 @@ std::vector<glm::dvec4> referenceSamples(const RenderJob& job,
       c = std::isfinite(value) && std::isfinite(second) ? classifyAt(job, prep, p, value, second)
                                                         : glm::dvec4(0.0, 0.0, 0.0, -1.0);
     }
+    c = roiDeEmphasised(job, prep, p, c);
     if (c.a > 0.0 && prep.perSample) c.a = correctedOpacity(c.a, prep.stepInUnits);
     out.push_back(c);
   }

@@ -25,4 +25,6 @@ layout(std140, binding = 0) uniform RaycastParams {
   vec4 boundaryBands;     // boundary-aware: validity band lo, hi
   mat4 shiftMap;          // vessel shifts: volume index -> the field's texture coordinates
   vec4 shiftParams;       // vessel shifts: strength k, 1 / colour range (HU)
+  mat4 roiMap;            // regions of interest: volume index -> the distance texture's coordinates
+  vec4 roiParams;         // regions of interest: margin (mm), floor
 } P;

@@ -12,6 +12,7 @@
 //   SPATIAL_CONDITIONS, CONDITION_RULES, NMD_CHANNELS, DEEMPHASIS_*   (group tables or analytic)
 //   BOUNDARY_AWARE, BA_FEATURES, BA_WIDE_TENT   boundary-aware reconstruction (feature tables)
 //   TF_SHIFT_TABLES, SHIFT_COLOUR    a vessel widget shifted locally (shift tables)
+//   ROI_DISTANCE, ROI_OPACITY, ROI_SATURATION   de-emphasis by distance to atlas regions
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "raycast/params.glsl"
@@ -57,6 +58,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #endif
 #ifdef EMPTY_SPACE_SKIPPING
 #include "raycast/skip.glsl"
+#endif
+#ifdef ROI_DISTANCE
+#include "classify/roi.glsl"
 #endif
 
 #include "common/frame_output.glsl"
@@ -164,6 +168,9 @@ void main() {
 #endif
       vec4 c = classify(value, y);
 #endif
+#endif
+#ifdef ROI_DISTANCE
+      c = roiDeEmphasise(p, c);  // after conditions, before the opacity correction
 #endif
 #if defined(OPACITY_PER_SAMPLE) && !defined(CLASSIFY_PREINTEGRATED)
       float a = correctOpacity(c.a, P.march.y);

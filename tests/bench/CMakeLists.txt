@@ -81,3 +81,21 @@ easel_warnings(easel_bench_channels)
 add_test(NAME bench_smoke_channels COMMAND easel_bench_channels --smoke)
 set_tests_properties(bench_smoke_channels PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+# Atlas registration (registerImages): time, peak memory (forked child per case) and error
+# against a known warp, Demons and Morphons, a synthetic 128^3 head and the ICBM 2009 template.
+add_executable(easel_bench_registration registration_bench.cpp)
+target_link_libraries(easel_bench_registration PRIVATE easel_registration easel_data
+  easel_test_support CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_registration)
+add_test(NAME bench_smoke_registration COMMAND easel_bench_registration --smoke)
+set_tests_properties(bench_smoke_registration PROPERTIES LABELS "bench-smoke" TIMEOUT 300)
+
+# Regions of interest: the frame cost of distance-based de-emphasis, GPU and reference.
+add_executable(easel_bench_roi roi_bench.cpp)
+target_link_libraries(easel_bench_roi PRIVATE easel_renderer easel_data easel_tf CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_roi)
+add_test(NAME bench_smoke_roi COMMAND easel_bench_roi --smoke)
+set_tests_properties(bench_smoke_roi PROPERTIES LABELS "bench-smoke" TIMEOUT 300
+  ENVIRONMENT "LP_NUM_THREADS=2")

@@ -322,7 +322,10 @@ TEST(WriteVolume, RefusesUnwritableVolumesAndPaths) {
   };
   const Volume good = codedVolume(VoxelType::U8);
   expectRefused(Volume(), dir / "empty.nii", "empty");
-  expectRefused(Volume({2, 2, 2}, VoxelType::U8, 3), dir / "rgb.nii", "3 components");
+  Volume twoRescales({2, 2, 2}, VoxelType::U8, 2);
+  twoRescales.channels = {{"low", 1.0, 0.0}, {"high", 2.0, 0.0}};
+  expectRefused(twoRescales, dir / "rgb.nii",
+                "channel high has its own rescale; NIfTI holds one for all components");
   Volume zeroSlope = good;
   zeroSlope.rescaleSlope = 0.0;
   expectRefused(zeroSlope, dir / "slope.nii", "slope");
