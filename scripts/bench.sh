@@ -15,7 +15,8 @@ bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release --target easel_bench_raycast easel_bench_tf easel_bench_bsp \
   easel_bench_fusion easel_bench_nmd easel_bench_boundary easel_bench_vesselness \
-  easel_bench_vessel_shift easel_bench_channels easel_bench_registration easel_bench_roi
+  easel_bench_vessel_shift easel_bench_channels easel_bench_registration easel_bench_roi \
+  easel_bench_distance
 mkdir -p build/bench
 export LP_NUM_THREADS="${LP_NUM_THREADS:-2}"
 build/release/tests/bench/easel_bench_raycast --size 512 --frames "${FRAMES:-5}" \
@@ -36,3 +37,4 @@ build/release/tests/bench/easel_bench_channels --size 256 --frames "${FRAMES:-5}
 build/release/tests/bench/easel_bench_registration | tee build/bench/registration.jsonl
 build/release/tests/bench/easel_bench_roi --size 256 --frames "${FRAMES:-5}" \
   | tee build/bench/roi.jsonl
+build/release/tests/bench/easel_bench_distance | tee build/bench/distance.jsonl

@@ -99,3 +99,11 @@ easel_warnings(easel_bench_roi)
 add_test(NAME bench_smoke_roi COMMAND easel_bench_roi --smoke)
 set_tests_properties(bench_smoke_roi PROPERTIES LABELS "bench-smoke" TIMEOUT 300
   ENVIRONMENT "LP_NUM_THREADS=2")
+
+# Exact distance transform against VTK's vtkImageEuclideanDistance (tests/peers/vtk_distance.py).
+add_executable(easel_bench_distance distance_bench.cpp)
+target_link_libraries(easel_bench_distance PRIVATE easel_classify easel_data easel_test_support
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+easel_warnings(easel_bench_distance)
+add_test(NAME bench_smoke_distance COMMAND easel_bench_distance --smoke)
+set_tests_properties(bench_smoke_distance PROPERTIES LABELS "bench-smoke" TIMEOUT 300)

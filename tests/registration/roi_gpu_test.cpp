@@ -4,10 +4,15 @@
 // memory; goldens of the torso with and without the region.
 #include <gtest/gtest.h>
 
+#include "classify/lattice_filters.h"
+#include "classify/nmd_cache.h"
 #include "renderer/gl/objects.h"
 #include "renderer/raycast/gpu_raycaster.h"
 #include "renderer/raycast/shader_key.h"
+#include "renderer/reference/feature_opacity.h"
 #include "renderer/reference/reference_raycaster.h"
+#include "tests/classify/conditions_test_util.h"
+#include "tests/classify/pocket_volume.h"
 #include "tests/raycast/expect_close.h"
 #include "tests/raycast/gpu_fixture.h"
 #include "tests/registration/roi_test_util.h"
@@ -44,6 +49,53 @@ TEST_F(RoiGpu, MatchesTheReference) {
 // d = 0 may fall on either side, so a few pixels differ more.
 TEST_F(RoiGpu, StepMarginMatchesTheReferenceExceptAtTheSurface) {
   test::expectClose(test::roiJob(DeEmphasis::Opacity, 0.0, 0.2), {5e-3, 0.25, 0.02}, "step");
+}
+
+// Spatial conditions and regions of interest in one frame: "air near blood" on the pocket
+// phantom with a region around its centre. The two factors multiply (checked sample by sample
+// in the reference, at a step of one opacity unit so that correction leaves alpha alone), and
+// the GPU agrees with the reference for table and analytic evaluation.
+TEST_F(RoiGpu, ConditionsAndRegionsMultiply) {
+  const Volume v = test::pocketVolume();
+  const glm::dvec3 centre = v.worldBounds().centre();
+  ScalarGrid d = makeGrid(v.dims(), v.voxelToWorld);
+  for (int k = 0; k < v.dims()[2]; ++k)
+    for (int j = 0; j < v.dims()[1]; ++j)
+      for (int i = 0; i < v.dims()[0]; ++i)
+        d.at(i, j, k) = float(
+            glm::length(glm::dvec3(v.voxelToWorld * glm::dvec4(i, j, k, 1.0)) - centre) - 8.0);
+  const auto distance = std::make_shared<const ScalarGrid>(std::move(d));
+  for (TfEvaluation eval : {TfEvaluation::Table, TfEvaluation::Analytic}) {
+    NmdCache cache;
+    const TransferFunction tf = test::withRules(test::airTissueBloodTf(), {"air near blood"});
+    RenderJob job;
+    job.volume = &v;
+    job.camera = Camera::framing(v.worldBounds(), {0.4, 1.0, -0.3}, {0.0, 0.0, 1.0}, 35.0);
+    job.settings.width = job.settings.height = 64;
+    job.settings.emptySpaceSkipping = false;
+    job.settings.tfEvaluation = eval;
+    setTransferFunction(job, tf);
+    job.nmd = cache.update(v, tf, 2);
+    job.opacityUnitDistance = job.worldStep();
+    RenderJob conditionsOnly = job;
+    job.roi.distance = distance;
+    job.roi.deEmphasis = {10.0, 0.05, DeEmphasis::Opacity};
+    std::vector<glm::dvec3> points;
+    for (int n = 0; n < 400; ++n)
+      points.push_back(glm::dvec3(2.0 + 0.09 * n, 19.5 + 9.0 * std::sin(0.1 * n), 20.0));
+    const auto both = referenceSamples(job, points);
+    const auto alone = referenceSamples(conditionsOnly, points);
+    int deEmphasised = 0;
+    for (std::size_t n = 0; n < points.size(); ++n) {
+      // The distance grid shares the volume's lattice: read at the sample's index position.
+      const double factor = job.roi.deEmphasis.factor(sampleTrilinear(*distance, points[n]));
+      EXPECT_NEAR(both[n].a, alone[n].a * factor, 1e-12) << n;
+      if (factor < 1.0 && alone[n].a > 0.0) ++deEmphasised;
+    }
+    EXPECT_GT(deEmphasised, 50);
+    test::expectClose(job, test::kFloatBound,
+                      std::string("conditions-roi-") + tfEvaluationName(eval));
+  }
 }
 
 TEST_F(RoiGpu, ShaderKeysAndGpuMemoryFollowTheScene) {
