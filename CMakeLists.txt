@@ -24,6 +24,7 @@ add_subdirectory(classify)
 add_subdirectory(classify/registration)
 add_subdirectory(renderer)
 add_subdirectory(fusion)
+add_subdirectory(app/viewer)
 add_subdirectory(app)
 
 if(EASEL_BUILD_TESTS)

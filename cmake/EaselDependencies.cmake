@@ -13,6 +13,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # with its GLFW and OpenGL 3 backends
 # Debian's Python has vtk (peer benchmark) and glad (GL loader generation).
 set(EASEL_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Debian python3 with vtk and glad")
 

@@ -8,6 +8,7 @@ add_library(easel_data
   image.cpp
   file_replace.cpp
   host_memory.cpp
+  standard_views.cpp
   deemphasis.cpp
   volume_report.cpp
   histogram.cpp

@@ -9,6 +9,7 @@
 #include "data/io/load_channels.h"
 #include "data/io/load_volume.h"
 #include "data/phantom/phantom.h"
+#include "data/standard_views.h"
 #include "tf/presets.h"
 #include "tf/tf_file.h"
 
@@ -61,8 +62,7 @@ TransferFunction resolveTransferFunction(const Scene& scene, const VolumeEntry& 
 }
 
 Camera defaultCamera(const Volume& v) {
-  // LPS: the patient's front is -y; the camera stands there looking towards +y, head (+z) up.
-  return Camera::framing(v.worldBounds(), {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, 30.0);
+  return standardView(v.worldBounds(), StandardView::Anterior, 30.0);
 }
 
 Scene sceneForInput(const std::string& input) {

@@ -4,6 +4,7 @@
 
 #include "data/channels.h"
 #include "data/error.h"
+#include "data/standard_views.h"
 #include "data/io/load_volume.h"
 #include "renderer/frame_setup.h"
 
@@ -15,7 +16,7 @@ bool needsFusion(const Scene& scene) {
   return visible > 1 || !scene.meshes.empty();
 }
 
-Camera defaultFusedCamera(const FusedJob& job) {
+Bounds fusedWorldBounds(const FusedJob& job) {
   Bounds all{glm::dvec3(std::numeric_limits<double>::infinity()),
              glm::dvec3(-std::numeric_limits<double>::infinity())};
   for (const FusedVolume& v : job.volumes) {
@@ -28,8 +29,11 @@ Camera defaultFusedCamera(const FusedJob& job) {
       all.min = glm::min(all.min, glm::dvec3(p));
       all.max = glm::max(all.max, glm::dvec3(p));
     }
-  // LPS: the patient's front is -y; look towards +y with the head (+z) up, as defaultCamera().
-  return Camera::framing(all, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, 30.0);
+  return all;
+}
+
+Camera defaultFusedCamera(const FusedJob& job) {
+  return standardView(fusedWorldBounds(job), StandardView::Anterior, 30.0);
 }
 
 FusedFrame prepareFusedFrame(const Scene& scene) {

@@ -26,7 +26,8 @@ struct FusedFrame {
 // translucent meshes (those are drawn by the hybrid A-buffer renderer, not by this one).
 FusedFrame prepareFusedFrame(const Scene& scene);
 
-// An anterior view framing the world bounds of all the job's volumes and meshes.
+// The world bounds of all the job's volumes and meshes, and the anterior view framing them.
+Bounds fusedWorldBounds(const FusedJob& job);
 Camera defaultFusedCamera(const FusedJob& job);
 
 }  // namespace easel

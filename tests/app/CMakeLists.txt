@@ -4,3 +4,7 @@ easel_add_test(NAME easel_cli_tests
   LABELS gpu)
 target_compile_definitions(easel_cli_tests PRIVATE EASEL_EXE="$<TARGET_FILE:easel>")
 add_dependencies(easel_cli_tests easel)
+
+# The viewer's GL-free parts: standard views, the progressive quality ladder, scripted input,
+# the camera interaction.
+easel_add_test(NAME easel_viewer_tests SOURCES viewer_test.cpp LIBS easel_viewer LABELS unit)

@@ -147,6 +147,117 @@ TEST(Cli, ViewerWindowShowsWhatTheHeadlessRendererDraws) {
   EXPECT_LE(e.maxError, 1.0 / 255.0);
 }
 
+// The window driven by a script: a drag (at a 5 ms target, so the ladder goes coarse), then
+// idle until full quality, then the screenshot and the session saved as a scene. Rendering
+// that scene headless gives the screenshot exactly; the drag changed the picture; the frame
+// log shows coarse rungs during the drag and full quality at the end.
+TEST(Cli, ScriptedViewerSessionIsReproducedByTheHeadlessRenderer) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  // An "idle" first, then interaction: the first idle must not hold the drag that follows.
+  const std::string script = writeFile("session-events.json", R"([
+    {"type": "idle"},
+    {"type": "target_ms", "value": 5},
+    {"type": "drag", "from": [20, 20], "to": [50, 30], "steps": 6},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-session-shot.png"}])");
+  const auto scene = scratch("session.json"), headless = scratch("session-headless.png"),
+             initial = scratch("session-initial.png"), log = scratch("session.log");
+  const std::string cmd = std::string("xvfb-run -a -s '-screen 0 640x480x24' ") + EASEL_EXE +
+                          " view phantom:torso --size 64x64 --script " + script +
+                          " --frame-log --save-scene " + scene.string() + " --exit > " +
+                          log.string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << log;
+  std::stringstream frames;
+  frames << std::ifstream(log).rdbuf();
+  EXPECT_NE(frames.str().find(": step x"), std::string::npos) << frames.str();
+  const std::string last = frames.str().substr(frames.str().rfind("frame "));
+  EXPECT_EQ(last.find("full"), last.find(": ") + 2) << last;
+  const CliRun h = easel("render " + scene.string() + " -o " + headless.string());
+  ASSERT_EQ(h.exitCode, 0) << h.output;
+  const Image shot = readImage(scratch("session-shot.png"));
+  EXPECT_LE(compareImages(shot, readImage(headless)).maxError, 1.0 / 255.0);
+  const CliRun i = easel("render phantom:torso --size 64x64 -o " + initial.string());
+  ASSERT_EQ(i.exitCode, 0) << i.output;
+  EXPECT_GT(compareImages(shot, readImage(initial)).maxError, 0.2);  // the drag turned it
+}
+
+// File > Open as a script drives it: an unreadable file is reported and the current scene kept;
+// a good one replaces it and joins the recent files.
+TEST(Cli, ViewerKeepsTheSceneWhenAFileCannotBeOpened) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const auto corrupt = scratch("open-corrupt.nii");
+  std::ofstream(corrupt) << "not a NIfTI file";
+  const std::string script = writeFile("open-events.json", R"([
+    {"type": "open", "file": "cli-open-corrupt.nii"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-open-after-bad.png"},
+    {"type": "open", "file": "phantom:sinus"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-open-after-good.png"}])");
+  const auto config = scratch("open-config"), log = scratch("open.log");
+  std::filesystem::remove_all(config);
+  const std::string cmd = "EASEL_CONFIG_DIR=" + config.string() +
+                          " xvfb-run -a -s '-screen 0 640x480x24' " + EASEL_EXE +
+                          " view phantom:torso --size 48x48 --script " + script + " --exit > " +
+                          log.string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << log;
+  std::stringstream out;
+  out << std::ifstream(log).rdbuf();
+  EXPECT_NE(out.str().find("could not open " + corrupt.string()), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("the current scene is kept"), std::string::npos) << out.str();
+  const auto torso = scratch("open-torso.png"), sinus = scratch("open-sinus.png");
+  ASSERT_EQ(easel("render phantom:torso --size 48x48 -o " + torso.string()).exitCode, 0);
+  ASSERT_EQ(easel("render phantom:sinus --size 48x48 -o " + sinus.string()).exitCode, 0);
+  EXPECT_LE(compareImages(readImage(scratch("open-after-bad.png")), readImage(torso)).maxError,
+            1.0 / 255.0);
+  EXPECT_LE(compareImages(readImage(scratch("open-after-good.png")), readImage(sinus)).maxError,
+            1.0 / 255.0);
+  std::stringstream recent;
+  recent << std::ifstream(config / "recent.json").rdbuf();
+  EXPECT_NE(recent.str().find("phantom:sinus"), std::string::npos) << recent.str();
+  EXPECT_EQ(recent.str().find("open-corrupt"), std::string::npos) << recent.str();
+}
+
+// The window as shown: the ImGui panel over the top left of the frame, the patient axes in the
+// lower left, the frame itself elsewhere.
+TEST(Cli, ViewerWindowShowsThePanelOverTheFrame) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const std::string script = writeFile("panel-events.json", R"([
+    {"type": "idle"},
+    {"type": "window_screenshot", "file": "cli-panel-window.png"},
+    {"type": "screenshot", "file": "cli-panel-frame.png"}])");
+  const auto log = scratch("panel.log");
+  const std::string cmd = std::string("xvfb-run -a -s '-screen 0 640x480x24' ") + EASEL_EXE +
+                          " view phantom:torso --size 240x200 --script " + script + " --exit > " +
+                          log.string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << log;
+  const Image window = readImage(scratch("panel-window.png"));
+  const Image frame = readImage(scratch("panel-frame.png"));
+  ASSERT_EQ(window.width, 240);
+  ASSERT_EQ(window.height, 200);
+  auto differs = [&](int x, int y) {
+    const glm::vec4 a = window.at(x, y), b = frame.at(x, y);
+    return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) > 0.1f;
+  };
+  EXPECT_TRUE(differs(12, 30));     // inside the panel
+  EXPECT_FALSE(differs(230, 190));  // the frame, untouched
+  int axes = 0;                     // the axes' pixels in the lower left corner
+  for (int y = 140; y < 200; ++y)
+    for (int x = 0; x < 90; ++x) axes += differs(x, y);
+  EXPECT_GT(axes, 20);
+}
+
+TEST(Cli, ViewerRefusesABadScriptBeforeOpeningAWindow) {
+  const std::string script = writeFile("bad-events.json", "[\n{\"type\": \"jump\"}]");
+  const CliRun r = easel("view phantom:torso --script " + script);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find(script + ":2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown event type 'jump'"), std::string::npos) << r.output;
+}
+
 TEST(Cli, TransferFunctionFileAndClassificationOptionsReachTheRenderer) {
   // A widget TF file with a 2D gradient arch, drawn analytically and through its 2D table.
   const auto tf = scratch("arch.tf.json");

@@ -1,0 +1,27 @@
+#pragma once
+// The viewer's recently opened files, newest first, at most 10, kept in recent.json under
+// EASEL_CONFIG_DIR (else $XDG_CONFIG_HOME/easel, else ~/.config/easel). A file that cannot be
+// read as such a list is left untouched and not written over (a warning says why).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace easel {
+
+class RecentFiles {
+ public:
+  // Reads the list; `warning` (may be null) gets why an existing file was not used.
+  explicit RecentFiles(std::filesystem::path file, std::string* warning = nullptr);
+  static std::filesystem::path defaultFile();
+
+  const std::vector<std::string>& entries() const { return entries_; }
+  // Moves `path` to the front and writes the list (a failure to write is returned, not thrown).
+  std::string add(const std::string& path);
+
+ private:
+  std::filesystem::path file_;
+  std::vector<std::string> entries_;
+  bool writable_ = true;
+};
+
+}  // namespace easel

@@ -1,0 +1,58 @@
+#pragma once
+// Opening a study or scene off the render thread (issue 9, parts 1 and 6): loading, and the
+// preprocessing it implies (NMD, vessel shifts, atlas registration), runs on a worker thread
+// with its progress readable and a cancel flag, while the window keeps drawing the current
+// scene. A failure leaves the current scene as it was and reports its message.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "classify/progress.h"
+#include "fusion/render/fused_frame.h"
+#include "renderer/frame_setup.h"
+
+namespace easel {
+
+// What the window draws: the single-volume frame or the fused one.
+struct ViewerScene {
+  std::string input;
+  std::unique_ptr<Frame> single;
+  std::unique_ptr<FusedFrame> fused;
+};
+
+using SceneLoadFunction = std::function<ViewerScene(const std::string& input, const Progress&)>;
+
+class SceneLoader {
+ public:
+  explicit SceneLoader(SceneLoadFunction load) : load_(std::move(load)) {}
+  ~SceneLoader();
+  SceneLoader(const SceneLoader&) = delete;
+  SceneLoader& operator=(const SceneLoader&) = delete;
+
+  // Starts loading `input` (ignored while a load runs: false).
+  bool start(const std::string& input);
+  bool busy() const { return busy_.load(); }
+  void cancel() { cancel_ = true; }
+  // Progress of the running load.
+  double fraction() const { return fraction_.load(); }
+  std::string stage() const;
+  std::string input() const;
+
+  // Once a load has finished: true, with the scene in `scene` or the reason in `error`
+  // ("cancelled" when cancelled).
+  bool take(ViewerScene& scene, std::string& error);
+
+ private:
+  SceneLoadFunction load_;
+  std::thread worker_;
+  std::atomic<bool> busy_{false}, done_{false}, cancel_{false};
+  std::atomic<double> fraction_{0.0};
+  mutable std::mutex mutex_;
+  std::string stage_, input_, error_;
+  ViewerScene result_;
+};
+
+}  // namespace easel

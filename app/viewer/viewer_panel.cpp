@@ -1,0 +1,198 @@
+#include "app/viewer/viewer_panel.h"
+
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+
+namespace easel {
+
+ViewerPanel::ViewerPanel(GLFWwindow* window) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini written beside the user's files
+  ImGui::StyleColorsDark();
+  // Installed after the viewer's own callbacks, which the backend chains to.
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 450 core");
+}
+
+ViewerPanel::~ViewerPanel() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+bool ViewerPanel::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+
+namespace {
+
+// The patient's axes in the lower left corner, as the camera sees them: L (+x), P (+y) and
+// S (+z) at the tips in LPS, R, A and I faint at the opposite ends.
+void drawOrientationAxes(const Camera& camera) {
+  const CameraBasis b = cameraBasis(camera);
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const ImVec2 centre(48.0f, size.y - 48.0f);
+  const float length = 32.0f;
+  const struct {
+    glm::dvec3 axis;
+    const char *positive, *negative;
+    ImU32 colour;
+  } axes[] = {{{1, 0, 0}, "L", "R", IM_COL32(230, 80, 80, 255)},
+              {{0, 1, 0}, "P", "A", IM_COL32(80, 210, 80, 255)},
+              {{0, 0, 1}, "S", "I", IM_COL32(90, 140, 240, 255)}};
+  for (const auto& a : axes) {
+    const ImVec2 d(float(glm::dot(a.axis, b.right)) * length,
+                   -float(glm::dot(a.axis, b.up)) * length);
+    draw->AddLine(centre, ImVec2(centre.x + d.x, centre.y + d.y), a.colour, 2.0f);
+    draw->AddText(ImVec2(centre.x + 1.25f * d.x - 4.0f, centre.y + 1.25f * d.y - 7.0f), a.colour,
+                  a.positive);
+    draw->AddText(ImVec2(centre.x - 1.25f * d.x - 4.0f, centre.y - 1.25f * d.y - 7.0f),
+                  (a.colour & 0x00FFFFFFu) | 0x80000000u, a.negative);
+  }
+}
+
+}  // namespace
+
+PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
+                               const PanelFiles& files, const Camera& camera) {
+  PanelActions a;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  ImGui::Begin("Easel", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_MenuBar);
+  bool openDialog = false, shotDialog = false, sceneDialog = false;
+  if (ImGui::BeginMenuBar()) {
+    if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("Open...", nullptr, false, !files.loading)) openDialog = true;
+      if (files.recent && ImGui::BeginMenu("Recent", !files.recent->empty() && !files.loading)) {
+        for (const std::string& r : *files.recent)
+          if (ImGui::MenuItem(r.c_str())) a.open = r;
+        ImGui::EndMenu();
+      }
+      if (ImGui::MenuItem("Save screenshot...")) shotDialog = true;
+      if (ImGui::MenuItem("Save scene...")) sceneDialog = true;
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenuBar();
+  }
+  if (openDialog) ImGui::OpenPopup("Open");
+  if (ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("A volume file, a DICOM folder, a scene (.json) or phantom:NAME");
+    ImGui::SetNextItemWidth(420.0f);
+    const bool enter = ImGui::InputText("##path", &openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if ((ImGui::Button("Open") || enter) && !openPath_.empty()) {
+      a.open = openPath_;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (shotDialog) ImGui::OpenPopup("Save screenshot");
+  if (ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The rendered image at full quality, drawn again at this size (PNG)");
+    ImGui::SetNextItemWidth(420.0f);
+    ImGui::InputText("file", &shotPath_);
+    ImGui::InputInt2("width, height", shotSize_);
+    shotSize_[0] = std::clamp(shotSize_[0], 16, 8192);
+    shotSize_[1] = std::clamp(shotSize_[1], 16, 8192);
+    if (ImGui::Button("Save") && !shotPath_.empty()) {
+      a.saveScreenshot = shotPath_;
+      a.shotWidth = shotSize_[0];
+      a.shotHeight = shotSize_[1];
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (sceneDialog) ImGui::OpenPopup("Save scene");
+  if (ImGui::BeginPopupModal("Save scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The session (camera, settings, controls) as a scene `easel render` draws");
+    ImGui::SetNextItemWidth(420.0f);
+    ImGui::InputText("file", &scenePath_);
+    if (ImGui::Button("Save") && !scenePath_.empty()) {
+      a.saveScene = scenePath_;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  if (files.loading) {
+    ImGui::Text("opening %s: %s", files.loadingInput.c_str(), files.stage.c_str());
+    ImGui::ProgressBar(float(files.fraction), ImVec2(260.0f, 0.0f));
+    ImGui::SameLine();
+    if (ImGui::Button("cancel")) a.cancelLoad = true;
+  }
+  if (!files.error.empty()) ImGui::OpenPopup("Error");
+  if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(480.0f);
+    ImGui::TextUnformatted(files.error.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::Text("The current scene is kept.");
+    if (ImGui::Button("OK")) {
+      a.errorDismissed = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  ImGui::Text("frame %.1f ms, quality: %s%s", frameMs, quality.current().name().c_str(),
+              quality.full() ? "" : " (refining)");
+  float target = float(quality.targetMs());
+  if (ImGui::SliderFloat("target ms", &target, 5.0f, 500.0f, "%.0f", ImGuiSliderFlags_Logarithmic))
+    quality.setTargetMs(target);
+  const StandardView views[] = {StandardView::Anterior, StandardView::Posterior,
+                                StandardView::Left,     StandardView::Right,
+                                StandardView::Superior, StandardView::Inferior};
+  for (int i = 0; i < 6; ++i) {
+    if (i % 3) ImGui::SameLine();
+    if (ImGui::Button(standardViewName(views[i]))) a.view = views[i];
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("reset")) a.reset = true;
+  if (job && job->roiDeEmphasis()) {
+    ImGui::Separator();
+    ImGui::Text("regions of interest");
+    DistanceDeEmphasis& e = job->roi.deEmphasis;
+    float margin = float(e.margin), floor = float(e.floor);
+    if (ImGui::SliderFloat("margin mm", &margin, 0.0f, 100.0f, "%.1f")) {
+      e.margin = margin;
+      a.changed = true;
+    }
+    a.active |= ImGui::IsItemActive();
+    if (ImGui::SliderFloat("floor", &floor, 0.0f, 1.0f, "%.2f")) {
+      e.floor = floor;
+      a.changed = true;
+    }
+    a.active |= ImGui::IsItemActive();
+    int mode = int(e.mode);
+    if (ImGui::Combo("de-emphasis", &mode, "opacity\0saturation\0both\0")) {
+      e.mode = DeEmphasis(mode);
+      a.changed = true;
+    }
+  }
+  if (job && job->vesselShift.field) {
+    ImGui::Separator();
+    float k = float(job->vesselShift.strength);
+    if (ImGui::SliderFloat("vessel shift", &k, 0.0f, 1.0f, "%.2f")) {
+      job->vesselShift.strength = k;
+      a.changed = true;
+    }
+    a.active |= ImGui::IsItemActive();
+  }
+  ImGui::End();
+  drawOrientationAxes(camera);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return a;
+}
+
+}  // namespace easel

@@ -1,0 +1,61 @@
+#pragma once
+// The viewer's Dear ImGui panel: the frame time and quality rung (the speed/accuracy trade,
+// visible and under the user's control through the target frame time), the standard views,
+// and the controls of the features the frame draws (region-of-interest de-emphasis, vessel
+// shift strength). Owns the ImGui context and its GLFW + OpenGL 3 backends for one window.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/viewer/progressive_quality.h"
+#include "data/standard_views.h"
+#include "renderer/render_job.h"
+
+struct GLFWwindow;
+
+namespace easel {
+
+// The window's file state the panel shows: a load in progress, the recent files, an error.
+struct PanelFiles {
+  bool loading = false;
+  double fraction = 0.0;
+  std::string stage, loadingInput;
+  const std::vector<std::string>* recent = nullptr;
+  std::string error;  // shown in a dialog until dismissed
+};
+
+struct PanelActions {
+  std::optional<std::string> open;  // File > Open or a recent file
+  bool cancelLoad = false;
+  bool errorDismissed = false;
+  std::optional<std::string> saveScreenshot;  // File > Save screenshot, at shotWidth x shotHeight
+  int shotWidth = 0, shotHeight = 0;
+  std::optional<std::string> saveScene;  // File > Save scene: the session
+  std::optional<StandardView> view;
+  bool reset = false;
+  bool changed = false;  // a control changed the job: redraw
+  bool active = false;   // a control is being dragged: draw coarse
+};
+
+class ViewerPanel {
+ public:
+  explicit ViewerPanel(GLFWwindow* window);
+  ~ViewerPanel();
+  ViewerPanel(const ViewerPanel&) = delete;
+  ViewerPanel& operator=(const ViewerPanel&) = delete;
+
+  // Builds and draws the panel over the current framebuffer. `job` may be null (fused scenes:
+  // no per-volume controls yet).
+  // `camera` orients the patient axes drawn in the window's lower left corner.
+  PanelActions draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
+                    const PanelFiles& files, const Camera& camera);
+  // Whether ImGui wants the mouse (the pointer is over the panel): the camera ignores it then.
+  bool wantsMouse() const;
+
+ private:
+  std::string openPath_;  // the Open dialog's text
+  std::string shotPath_ = "easel-screenshot.png", scenePath_ = "easel-session.json";
+  int shotSize_[2] = {1024, 1024};
+};
+
+}  // namespace easel

@@ -1,0 +1,363 @@
+#include "app/viewer/viewer_window.h"
+
+#include "renderer/gl/gl.h"  // before GLFW, which must not pull in a system GL header
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "app/viewer/event_script.h"
+#include "app/viewer/interaction.h"
+#include "app/viewer/progressive_quality.h"
+#include "app/viewer/recent_files.h"
+#include "app/viewer/viewer_panel.h"
+#include "data/error.h"
+#include "data/image.h"
+#include "data/io/load_volume.h"
+#include "fusion/render/fused_raycaster.h"
+#include "renderer/gl/context.h"
+#include "renderer/raycast/gpu_raycaster.h"
+
+namespace easel {
+
+namespace {
+
+// Replays a script one event per frame (a drag one step per frame), so each event is drawn as
+// a user's input would be.
+class ScriptPlayer {
+ public:
+  explicit ScriptPlayer(std::vector<ScriptEvent> events) : events_(std::move(events)) {}
+  bool done() const { return next_ >= events_.size(); }
+  // Applies the next step; returns the events the loop handles itself (idle, screenshot, key,
+  // open), or null.
+  const ScriptEvent* step(ViewerInteraction& ui, ProgressiveQuality& quality) {
+    if (done()) return nullptr;
+    const ScriptEvent& e = events_[next_];
+    switch (e.type) {
+      case ScriptEvent::Type::Drag: {
+        if (dragStep_ == 0) ui.press(e.from.x, e.from.y);
+        ++dragStep_;
+        const double t = double(dragStep_) / e.steps;
+        ui.move(e.from.x + t * (e.to.x - e.from.x), e.from.y + t * (e.to.y - e.from.y));
+        if (dragStep_ < e.steps) return nullptr;
+        ui.release();
+        dragStep_ = 0;
+        break;
+      }
+      case ScriptEvent::Type::Scroll:
+        ui.scroll(e.value);
+        break;
+      case ScriptEvent::Type::View:
+        ui.view(*standardViewFromName(e.text));
+        break;
+      case ScriptEvent::Type::TargetMs:
+        quality.setTargetMs(e.value);
+        break;
+      case ScriptEvent::Type::Wait:
+        std::this_thread::sleep_for(std::chrono::duration<double>(e.value));
+        break;
+      default:
+        ++next_;
+        return &e;
+    }
+    ++next_;
+    return nullptr;
+  }
+
+ private:
+  std::vector<ScriptEvent> events_;
+  std::size_t next_ = 0;
+  int dragStep_ = 0;
+};
+
+// The scene on screen and the raycaster that draws it (a new one per scene: its textures and
+// programs belong to the scene's volume and functions).
+struct Shown {
+  ViewerScene scene;
+  std::unique_ptr<GpuRaycaster> raycaster;
+  std::unique_ptr<FusedRaycaster> fusedRaycaster;
+  RenderSettings full;  // the scene's quality; the job's settings hold the current rung's
+  RenderSettings& settings() {
+    return scene.fused ? scene.fused->job.settings : scene.single->job.settings;
+  }
+  Camera& camera() { return scene.fused ? scene.fused->job.camera : scene.single->job.camera; }
+  Bounds bounds() const {
+    return scene.fused ? fusedWorldBounds(scene.fused->job) : scene.single->volume->worldBounds();
+  }
+  Image draw(double* ms) {
+    if (scene.fused) {
+      FusedStats stats;
+      Image img = fusedRaycaster->render(scene.fused->job, &stats);
+      *ms = stats.dispatchMilliseconds;
+      return img;
+    }
+    RaycastStats stats;
+    Image img = raycaster->render(scene.single->job, &stats);
+    *ms = stats.dispatchMilliseconds;
+    return img;
+  }
+};
+
+Shown show(ViewerScene scene, int width, int height) {
+  Shown s;
+  s.scene = std::move(scene);
+  if (s.scene.fused)
+    s.fusedRaycaster = std::make_unique<FusedRaycaster>();
+  else
+    s.raycaster = std::make_unique<GpuRaycaster>();
+  s.full = s.settings();
+  s.full.width = width;
+  s.full.height = height;
+  return s;
+}
+
+// The session as a scene `easel render` reproduces: the scene with the window's camera, full
+// settings and the panel's control values.
+void saveSession(const Shown& shown, const Camera& camera, const std::string& path) {
+  Scene session = shown.scene.fused ? shown.scene.fused->scene : shown.scene.single->scene;
+  session.camera = camera;
+  session.render = shown.full;
+  if (const Frame* f = shown.scene.single.get()) {
+    VolumeEntry& entry = session.volumes.at(std::size_t(f->entry));
+    if (entry.atlas.enabled) entry.atlas.deEmphasis = f->job.roi.deEmphasis;
+    if (entry.vesselShift.enabled) entry.vesselShift.strength = f->job.vesselShift.strength;
+  }
+  saveScene(session, path);
+}
+
+// The window's back buffer as shown (frame and panel), rows top first.
+Image readWindow(int width, int height) {
+  Image img(width, height);
+  std::vector<float> rgba(std::size_t(width) * std::size_t(height) * 4);
+  glReadnPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)),
+                rgba.data());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const float* p =
+          &rgba[(std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x)) * 4];
+      img.at(x, y) = glm::vec4(p[0], p[1], p[2], 1.0f);
+    }
+  return img;
+}
+
+struct Callbacks {
+  ViewerInteraction* ui = nullptr;
+  ViewerPanel* panel = nullptr;
+  std::string dropped;  // a file dropped on the window, opened by the loop
+};
+
+void installCallbacks(GLFWwindow* win, Callbacks* callbacks) {
+  glfwSetWindowUserPointer(win, callbacks);
+  glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int button, int action, int) {
+    auto* c = static_cast<Callbacks*>(glfwGetWindowUserPointer(w));
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    if (action == GLFW_PRESS && !(c->panel && c->panel->wantsMouse())) c->ui->press(x, y);
+    if (action == GLFW_RELEASE) c->ui->release();
+  });
+  glfwSetCursorPosCallback(win, [](GLFWwindow* w, double x, double y) {
+    static_cast<Callbacks*>(glfwGetWindowUserPointer(w))->ui->move(x, y);
+  });
+  glfwSetScrollCallback(win, [](GLFWwindow* w, double, double dy) {
+    auto* c = static_cast<Callbacks*>(glfwGetWindowUserPointer(w));
+    if (!(c->panel && c->panel->wantsMouse())) c->ui->scroll(dy);
+  });
+  glfwSetKeyCallback(win, [](GLFWwindow* w, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    auto* c = static_cast<Callbacks*>(glfwGetWindowUserPointer(w));
+    if (c->panel && c->panel->wantsMouse()) return;  // typing into the panel
+    if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(w, 1);
+    if (key == GLFW_KEY_R) c->ui->reset();
+  });
+  glfwSetDropCallback(win, [](GLFWwindow* w, int count, const char** paths) {
+    if (count > 0) static_cast<Callbacks*>(glfwGetWindowUserPointer(w))->dropped = paths[0];
+  });
+}
+
+}  // namespace
+
+void runViewer(const ViewerConfig& config) {
+  std::vector<ScriptEvent> events;
+  if (!config.script.empty()) events = loadEventScript(config.script);  // before any window
+  ViewerScene first = config.load(config.input, Progress{});
+  const RenderSettings& s0 = first.fused ? first.fused->job.settings : first.single->job.settings;
+  auto ctx = gl::createWindowContext(s0.width, s0.height, "Easel - " + config.input, true);
+  GLFWwindow* win = ctx->window();
+  Shown shown = show(std::move(first), s0.width, s0.height);
+
+  auto ui = std::make_unique<ViewerInteraction>(shown.camera(), shown.bounds());
+  Callbacks callbacks;
+  callbacks.ui = ui.get();
+  installCallbacks(win, &callbacks);
+  std::unique_ptr<ViewerPanel> panel;
+  if (config.panel) panel = std::make_unique<ViewerPanel>(win);  // after ours: it chains them
+  callbacks.panel = panel.get();
+
+  std::string warning;
+  RecentFiles recent(config.recentFile.empty() ? RecentFiles::defaultFile()
+                                               : std::filesystem::path(config.recentFile),
+                     &warning);
+  if (!warning.empty()) std::fprintf(stderr, "easel: warning: %s\n", warning.c_str());
+  SceneLoader loader(config.load);
+  PanelFiles files;
+  files.recent = &recent.entries();
+
+  ProgressiveQuality quality(config.targetMs);
+  ScriptPlayer player(std::move(events));
+  gl::Texture texture;  // the frame, blitted to the window through a framebuffer
+  GLuint fbo = 0;
+  glCreateFramebuffers(1, &fbo);
+  Image image;
+  double lastMs = 0.0;
+  bool redraw = true, wantIdle = false, waitLoad = false, quit = false;
+  std::string windowShot;  // read back once this frame's panel is drawn
+  long frameNumber = 0;
+  auto render = [&] {
+    shown.settings() = quality.apply(shown.full);
+    shown.camera() = ui->camera();
+    image = shown.draw(&lastMs);
+    texture = gl::Texture::create2D(GL_RGBA32F, image.width, image.height, image.rgba.size() * 16,
+                                    "viewer display image");
+    glTextureSubImage2D(texture.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT,
+                        image.rgba.data());
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, texture.id(), 0);
+    if (config.frameLog)
+      std::printf("frame %ld: %s, %dx%d, step %.3g, %.1f ms\n", frameNumber,
+                  quality.current().name().c_str(), image.width, image.height,
+                  shown.settings().step, lastMs);
+    ++frameNumber;
+    char title[512];
+    std::snprintf(title, sizeof title, "Easel - %s - %.0f ms (%s)", shown.scene.input.c_str(),
+                  lastMs, quality.current().name().c_str());
+    glfwSetWindowTitle(win, title);
+  };
+  auto saveScreenshot = [&](const std::string& path) {
+    if (!quality.full()) {  // a screenshot is of the full-quality frame
+      while (quality.refine()) {
+      }
+      render();
+    }
+    writeImage(image, path);
+  };
+  auto open = [&](const std::string& input) {
+    if (loader.start(input)) waitLoad = true;
+  };
+
+  while (!glfwWindowShouldClose(win) && !quit) {
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(win, &fw, &fh);
+    if (fw > 0 && fh > 0 && (fw != shown.full.width || fh != shown.full.height)) {
+      shown.full.width = fw;
+      shown.full.height = fh;
+      redraw = true;
+    }
+    if (!callbacks.dropped.empty()) {
+      open(callbacks.dropped);
+      callbacks.dropped.clear();
+    }
+    ViewerScene loaded;
+    std::string error;
+    if (loader.take(loaded, error)) {
+      waitLoad = false;
+      if (error.empty()) {
+        const std::string input = loaded.input;
+        shown = show(std::move(loaded), shown.full.width, shown.full.height);
+        ui = std::make_unique<ViewerInteraction>(shown.camera(), shown.bounds());
+        callbacks.ui = ui.get();
+        quality = ProgressiveQuality(quality.targetMs());
+        redraw = true;
+        if (const std::string w = recent.add(input); !w.empty())
+          std::fprintf(stderr, "easel: warning: recent files not saved: %s\n", w.c_str());
+      } else if (error != "cancelled") {
+        files.error = "Could not open " + loader.input() + ":\n" + error;
+        std::fprintf(stderr, "easel: error: could not open %s: %s (the current scene is kept)\n",
+                     loader.input().c_str(), error.c_str());
+      }
+    }
+    // "idle" holds the script until the ladder is back at full quality, "open" until the load
+    // has finished.
+    if (wantIdle && quality.full() && !redraw) wantIdle = false;
+    const bool holding = (wantIdle && !quality.full()) || waitLoad || loader.busy();
+    if (const ScriptEvent* e = holding ? nullptr : player.step(*ui, quality)) {
+      if (e->type == ScriptEvent::Type::Idle) wantIdle = true;
+      if (e->type == ScriptEvent::Type::Screenshot) saveScreenshot(e->text);
+      if (e->type == ScriptEvent::Type::Open) open(e->text);
+      if (e->type == ScriptEvent::Type::WindowScreenshot) windowShot = e->text;
+      if (e->type == ScriptEvent::Type::Key) {
+        if (e->text == "r")
+          ui->reset();
+        else
+          quit = true;
+      }
+    }
+    const bool interacting = ui->takeChanged() || ui->dragging();
+    if (redraw || interacting) {
+      if (interacting && frameNumber > 0) quality.interacting(lastMs);
+      render();
+      redraw = false;
+    } else if (quality.refine()) {
+      render();  // idle: one rung finer per frame
+    }
+    // Image rows are top-first; GL's window origin is bottom-left: flip in the blit (linear
+    // where a coarse rung is magnified).
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fw, fh);
+    glBlitNamedFramebuffer(fbo, 0, 0, 0, image.width, image.height, 0, fh, fw, 0,
+                           GL_COLOR_BUFFER_BIT, image.width == fw ? GL_NEAREST : GL_LINEAR);
+    if (panel) {
+      files.loading = loader.busy();
+      files.fraction = loader.fraction();
+      files.stage = loader.stage();
+      files.loadingInput = loader.input();
+      const PanelActions a =
+          panel->draw(lastMs, quality, shown.scene.single ? &shown.scene.single->job : nullptr,
+                      files, ui->camera());
+      try {
+        if (a.saveScreenshot) {
+          // The headless path at the chosen size: the same job, full quality.
+          RenderSettings& settings = shown.settings();
+          const RenderSettings kept = settings;
+          settings = shown.full;
+          settings.width = a.shotWidth;
+          settings.height = a.shotHeight;
+          double ms = 0.0;
+          const Image shot = shown.draw(&ms);
+          settings = kept;
+          writeImage(shot, *a.saveScreenshot);
+        }
+        if (a.saveScene) saveSession(shown, ui->camera(), *a.saveScene);
+      } catch (const Error& e) {
+        files.error = e.what();  // a target that cannot be written: say so, lose nothing
+      }
+      if (a.open) open(*a.open);
+      if (a.cancelLoad) loader.cancel();
+      if (a.errorDismissed) files.error.clear();
+      if (a.view) ui->view(*a.view);
+      if (a.reset) ui->reset();
+      if (a.changed || a.active) {
+        quality.interacting(lastMs);
+        redraw = true;
+      }
+    }
+    if (!windowShot.empty()) {
+      writeImage(readWindow(fw, fh), windowShot);
+      windowShot.clear();
+    }
+    glfwSwapBuffers(win);
+    if (config.exitAfterFirstFrame && player.done() && quality.full() && !redraw && !wantIdle &&
+        !waitLoad && !loader.busy())
+      break;
+    if (!player.done() || redraw || !quality.full() || loader.busy())
+      glfwPollEvents();
+    else
+      glfwWaitEventsTimeout(0.05);
+  }
+  if (!config.screenshot.empty()) saveScreenshot(config.screenshot);
+  if (!config.saveScene.empty()) saveSession(shown, ui->camera(), config.saveScene);
+  glDeleteFramebuffers(1, &fbo);
+}
+
+}  // namespace easel
