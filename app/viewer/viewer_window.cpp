@@ -208,6 +208,7 @@ void runViewer(const ViewerConfig& config) {
   ProgressiveQuality quality(config.targetMs);
   ScriptPlayer player(std::move(events));
   gl::Texture texture;  // the frame, blitted to the window through a framebuffer
+  glm::ivec2 textureSize(0);
   GLuint fbo = 0;
   glCreateFramebuffers(1, &fbo);
   Image image;
@@ -219,11 +220,17 @@ void runViewer(const ViewerConfig& config) {
     shown.settings() = quality.apply(shown.full);
     shown.camera() = ui->camera();
     image = shown.draw(&lastMs);
-    texture = gl::Texture::create2D(GL_RGBA32F, image.width, image.height, image.rgba.size() * 16,
-                                    "viewer display image");
+    // A new texture only when the size changes (a rung of another resolution, a resize): the
+    // frames of a drag reuse it.
+    if (!texture || image.width != textureSize.x || image.height != textureSize.y) {
+      texture = gl::Texture();
+      texture = gl::Texture::create2D(GL_RGBA32F, image.width, image.height, image.rgba.size() * 16,
+                                      "viewer display image");
+      textureSize = {image.width, image.height};
+      glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, texture.id(), 0);
+    }
     glTextureSubImage2D(texture.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_FLOAT,
                         image.rgba.data());
-    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, texture.id(), 0);
     if (config.frameLog)
       std::printf("frame %ld: %s, %dx%d, step %.3g, %.1f ms\n", frameNumber,
                   quality.current().name().c_str(), image.width, image.height,

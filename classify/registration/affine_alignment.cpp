@@ -14,6 +14,7 @@
 #include "classify/parallel_for.h"
 #include "classify/registration/registration_grid.h"
 #include "data/error.h"
+#include "data/statistics.h"
 #include "data/trilinear.h"
 
 namespace easel {
@@ -173,12 +174,7 @@ struct SplitMix {
 // handful of bins.
 std::pair<double, double> histogramRange(std::vector<float> v) {
   if (v.empty()) return {0.0, 0.0};
-  auto at = [&](double p) {
-    const std::size_t k = std::size_t(p * double(v.size() - 1));
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-    return double(v[k]);
-  };
-  double lo = at(0.001), hi = at(0.999);
+  double lo = percentileInPlace(v, 0.001), hi = percentileInPlace(v, 0.999);
   if (!(hi > lo)) {
     const auto [mn, mx] = std::minmax_element(v.begin(), v.end());
     lo = *mn;

@@ -12,6 +12,7 @@
 #include "classify/registration/transform_file.h"
 #include "classify/vessel_shift_cache.h"
 #include "data/error.h"
+#include "data/io/header_text.h"
 #include "data/io/label_names.h"
 #include "data/io/load_volume.h"
 #include "data/suggest.h"
@@ -26,15 +27,6 @@ constexpr int kMaxLabel = 65535;
 // Past this many voxels the distances go on blocks of 2^n voxels: they change by at most a
 // voxel's width per voxel, so a coarser lattice costs little accuracy and saves GPU memory.
 constexpr std::size_t kMaxDistanceVoxels = std::size_t(8) << 20;
-
-bool isNumber(const std::string& s) {
-  return !s.empty() && s.size() <= 6 && s.find_first_not_of("0123456789") == std::string::npos;
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 Volume loadAtlasFile(const std::string& file, const std::string& where, const char* what) {
   try {
@@ -93,10 +85,10 @@ std::vector<RegionSelector> resolveRegions(const AtlasRoiSettings& s,
         rest = region.substr(colon + 1);
       }
     }
-    if (isNumber(rest)) {
-      sel.label = std::stoi(rest);
-      if (sel.label > kMaxLabel)
+    if (const auto number = io::parseCount(rest)) {
+      if (*number > std::uint64_t(kMaxLabel))
         throw Error(where + ": region '" + region + "': label numbers are at most 65535");
+      sel.label = int(*number);
       out.push_back(sel);
       continue;
     }
@@ -104,7 +96,7 @@ std::vector<RegionSelector> resolveRegions(const AtlasRoiSettings& s,
     for (std::size_t i = 0; i < names.size() && found < 0; ++i)
       if (names[i] == rest) found = int(i);
     for (std::size_t i = 0; i < names.size() && found < 0; ++i)
-      if (!names[i].empty() && lower(names[i]) == lower(rest)) found = int(i);
+      if (!names[i].empty() && io::lower(names[i]) == io::lower(rest)) found = int(i);
     if (found < 0) {
       if (names.empty())
         throw Error(where + ": region '" + region +

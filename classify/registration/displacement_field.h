@@ -31,6 +31,11 @@ struct DisplacementField {
   glm::dvec3 sampleIndex(const glm::dvec3& q) const;
   // u at world point p.
   glm::dvec3 sampleWorld(const glm::dvec3& p) const;
+  // Whether u is stored on exactly this lattice (not empty), so it can be read per voxel
+  // instead of interpolated.
+  bool storedOn(std::array<int, 3> latticeDims, const glm::dmat4& latticeToWorld) const {
+    return !u.empty() && dims == latticeDims && voxelToWorld == latticeToWorld;
+  }
 };
 
 // A zero field on this lattice.

@@ -11,6 +11,7 @@
 #include "classify/registration/morphons.h"
 #include "classify/registration/registration_grid.h"
 #include "data/error.h"
+#include "data/statistics.h"
 
 namespace easel {
 
@@ -68,20 +69,15 @@ ScalarGrid normalised(const ScalarGrid& g) {
   std::vector<float> sample;
   sample.reserve(g.v.size() / stride + 1);
   for (std::size_t n = 0; n < g.v.size(); n += stride) sample.push_back(g.v[n]);
-  auto percentile = [](std::vector<float>& v, double p) {
-    const std::size_t k = std::size_t(p * double(v.size() - 1));
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
-    return double(v[k]);
-  };
-  const double lo = percentile(sample, 0.01);
+  const double lo = percentileInPlace(sample, 0.01);
   // The foreground's threshold from the 99th percentile, not the maximum: a single spike must
   // not leave only itself above it.
-  const double cut = lo + 0.05 * (percentile(sample, 0.99) - lo);
+  const double cut = lo + 0.05 * (percentileInPlace(sample, 0.99) - lo);
   std::vector<float> foreground;
   for (float x : sample)
     if (x > cut) foreground.push_back(x);
   const double hi = foreground.empty() ? *std::max_element(sample.begin(), sample.end())
-                                       : percentile(foreground, 0.95);
+                                       : percentileInPlace(foreground, 0.95);
   const double scale = hi > lo ? 1.0 / (hi - lo) : 0.0;
   for (float& x : out.v) x = float((double(x) - lo) * scale);
   return out;

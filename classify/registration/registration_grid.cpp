@@ -21,10 +21,6 @@ bool insideBox(const std::array<int, 3>& d, const glm::dvec3& q) {
          q.z <= d[2] - 0.5;
 }
 
-bool sameLattice(const DisplacementField& f, std::array<int, 3> dims, const glm::dmat4& m) {
-  return f.dims == dims && f.voxelToWorld == m;
-}
-
 // out(q) = sample(index of `image` at M * (world(q) + u(q))) over the output lattice, the
 // displacement read directly when the field shares that lattice (every iteration does).
 template <class Sample>
@@ -32,7 +28,7 @@ ScalarGrid resampleWith(const ScalarGrid& image, const SpatialTransform& t, std:
                         const glm::dmat4& voxelToWorld, int threads, const Sample& sample) {
   ScalarGrid out = makeGrid(dims, voxelToWorld);
   const glm::dmat4 toImage = glm::inverse(image.voxelToWorld) * t.affine;
-  const bool direct = !t.field.u.empty() && sameLattice(t.field, dims, voxelToWorld);
+  const bool direct = t.field.storedOn(dims, voxelToWorld);
   parallelFor(dims[2], threads, [&](int k) {
     for (int j = 0; j < dims[1]; ++j)
       for (int i = 0; i < dims[0]; ++i) {

@@ -20,8 +20,7 @@ void writeTransformField(const SpatialTransform& t, std::array<int, 3> dims,
   Volume v(dims, VoxelType::F32, 3);
   v.voxelToWorld = voxelToWorld;
   float* out = v.as<float>();
-  const bool direct =
-      !t.field.u.empty() && t.field.dims == dims && t.field.voxelToWorld == voxelToWorld;
+  const bool direct = t.field.storedOn(dims, voxelToWorld);
   parallelFor(dims[2], 0, [&](int k) {
     for (int j = 0; j < dims[1]; ++j)
       for (int i = 0; i < dims[0]; ++i) {

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "data/io/header_text.h"
 #include "data/json/json_file_write.h"
 #include "data/json/json_print.h"
 #include "data/scene/scene.h"
@@ -89,10 +90,10 @@ Json atlasJson(const AtlasRoiSettings& a, const fs::path& baseDir, bool absoluti
   e["labels"] = labels;
   if (!a.names.empty()) e["names"] = relativePath(a.names, baseDir, absolutize);
   Json regions = Json::array();
+  // A label number goes back as a number, as the reader turned it into text.
   for (const std::string& r : a.regions) {
-    const bool number = !r.empty() && r.find_first_not_of("0123456789") == std::string::npos;
-    if (number)
-      regions.push_back(std::stoull(r));
+    if (const auto number = io::parseCount(r))
+      regions.push_back(*number);
     else
       regions.push_back(r);
   }

@@ -3,6 +3,8 @@
 // functions with rules: CONDITION_RULES rules over NMD_CHANNELS materials; DEEMPHASIS_OPACITY
 // and/or DEEMPHASIS_SATURATION; CONDITION_AND_PRODUCT for `and` as a product.
 
+#include "common/desaturate.glsl"
+
 // Terms: (lo, hi, channel, negated). Spans: rules first (first clause, clause count), then
 // clauses (first term, term count).
 layout(std430, binding = 7) readonly buffer ConditionTerms { vec4 conditionTerms[]; };
@@ -69,7 +71,6 @@ void conditionWidget(int i, inout vec3 rgb, inout float a) {
   a *= P.nmdMap.z + (1.0 - P.nmdMap.z) * c;
 #endif
 #ifdef DEEMPHASIS_SATURATION
-  float grey = dot(rgb, vec3(0.2126, 0.7152, 0.0722));
-  rgb = vec3(grey) + (rgb - vec3(grey)) * c;
+  rgb = desaturate(rgb, c);
 #endif
 }

@@ -1,8 +1,10 @@
-// Regions of interest from a registered atlas (tf/distance_deemphasis.h, docs/atlas-roi.md):
+// Regions of interest from a registered atlas (data/deemphasis.h, docs/atlas-roi.md):
 // a sample at signed distance d (mm) from the chosen regions keeps
 //   w = d <= 0 ? 1 : floor + (1 - floor) * max(0, 1 - d / margin)
 // of its opacity (ROI_OPACITY) and/or saturation (ROI_SATURATION). d is trilinear (hardware
 // filtering) in the distance grid's own lattice.
+#include "common/desaturate.glsl"
+
 layout(binding = 13) uniform sampler3D roiDistanceTex;  // R32F, LINEAR, CLAMP_TO_EDGE
 
 vec4 roiDeEmphasise(vec3 p, vec4 c) {
@@ -16,8 +18,7 @@ vec4 roiDeEmphasise(vec3 p, vec4 c) {
   c.a *= w;
 #endif
 #ifdef ROI_SATURATION
-  float grey = dot(c.rgb, vec3(0.2126, 0.7152, 0.0722));
-  c.rgb = vec3(grey) + (c.rgb - vec3(grey)) * w;
+  c.rgb = desaturate(c.rgb, w);
 #endif
   return c;
 }

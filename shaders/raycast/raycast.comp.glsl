@@ -23,6 +23,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "tf/bilinear.glsl"
 #include "tf/table_coordinate.glsl"
 #include "classify/nmd.glsl"
+// Outside every #if: includes resolve once per program even inside an inactive branch, so the
+// first one must be where every variant compiles it (conditions, group tables, regions).
+#include "common/desaturate.glsl"
 #ifdef SPATIAL_CONDITIONS
 #include "classify/conditions.glsl"
 #endif

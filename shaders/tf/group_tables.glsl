@@ -2,6 +2,8 @@
 // (0: unconditioned, r + 1: rule r's subject) W = sum a_i c_i, S = sum a_i and T = max a_i, read
 // and interpolated by hand like the 1D table, de-emphasised by the rule factors that
 // shaders/classify/conditions.glsl computed for this sample, then combined.
+#include "common/desaturate.glsl"
+
 layout(binding = 5) uniform sampler2D groupTex;  // RGBA32F, n by 2 * (CONDITION_RULES + 1)
 
 // tableCoordinate: tf/table_coordinate.glsl, included by raycast.comp.glsl outside its #if
@@ -25,8 +27,7 @@ vec4 classify(float value, float y) {
       t *= m;
 #endif
 #ifdef DEEMPHASIS_SATURATION
-      float grey = dot(ws.rgb, vec3(0.2126, 0.7152, 0.0722));
-      ws.rgb = vec3(grey) + (ws.rgb - vec3(grey)) * c;
+      ws.rgb = desaturate(ws.rgb, c);
 #endif
     }
     w += ws.rgb;
