@@ -1,12 +1,10 @@
 // easel render INPUT -o out.png: a scene file, a study (file or DICOM directory) or a phantom,
 // drawn headlessly by the GPU raycaster (or by the CPU reference with --reference).
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <filesystem>
-
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
@@ -15,6 +13,10 @@
 #include "app/vessel_options.h"
 #include "data/error.h"
 #include "data/io/load_volume.h"
+#include "fusion/abuffer/abuffer_reference.h"
+#include "fusion/abuffer/abuffer_renderer.h"
+#include "fusion/abuffer/depth_complexity.h"
+#include "fusion/abuffer/hybrid_frame.h"
 #include "fusion/render/fused_frame.h"
 #include "fusion/render/fused_raycaster.h"
 #include "fusion/render/fused_reference.h"
@@ -35,16 +37,16 @@ void printAtlasRoi(const Frame& frame) {
   if (!frame.job.roiDeEmphasis()) return;
   const AtlasRoiReport& r = frame.atlasReport;
   const DistanceDeEmphasis& e = frame.job.roi.deEmphasis;
-  std::printf("regions of interest: %zu voxels of a %dx%dx%d distance grid; %s de-emphasis over "
-              "%.1f mm to %.2f\n",
-              r.regionVoxels, r.distanceDims[0], r.distanceDims[1], r.distanceDims[2],
-              deEmphasisName(e.mode), e.margin, e.floor);
+  std::printf(
+      "regions of interest: %zu voxels of a %dx%dx%d distance grid; %s de-emphasis over "
+      "%.1f mm to %.2f\n",
+      r.regionVoxels, r.distanceDims[0], r.distanceDims[1], r.distanceDims[2],
+      deEmphasisName(e.mode), e.margin, e.floor);
   std::printf("  transform: %s%s%s; atlas stage %.1f s (affine %.1f s, deformable %.1f s)\n",
               r.transformSource.c_str(), r.cacheHit ? " (cache hit)" : "",
               r.cacheMiss.empty() ? "" : (" (cache " + r.cacheMiss + ", registered now)").c_str(),
               r.seconds, r.registration.affineSeconds, r.registration.deformableSeconds);
-  if (!r.cacheWriteError.empty())
-    std::printf("  not cached: %s\n", r.cacheWriteError.c_str());
+  if (!r.cacheWriteError.empty()) std::printf("  not cached: %s\n", r.cacheWriteError.c_str());
 }
 
 struct RenderOptions {
@@ -55,6 +57,10 @@ struct RenderOptions {
   std::string dumpShaders;
   std::string statsFile;
   std::string fusion = "bsp";
+  std::string abuffer;  // empty: the A-buffer only for scenes with translucent meshes
+  int peelArray = 8;
+  double poolMaxMiB = 0.0;
+  std::string dchFile;
   bool reference = false;
   bool explain = false;
   CommonRenderOptions common;
@@ -104,22 +110,24 @@ void printBoundaryAware(const BoundaryAwareData& data) {
   for (const NmdVolume& s : data.support) support += s.memoryBytes();
   for (const VoxelProbabilities& p : data.probabilities) probabilities += p.texels.size();
   const auto& g = data.support.front().grid.dims;
-  std::printf("boundary-aware reconstruction: %d features (%s); support over %dx%dx%d blocks "
-              "(%zu bytes), voxel probabilities %zu bytes, derived in %.1f ms\n",
-              data.features.count(), labels.c_str(), g[0], g[1], g[2], support, probabilities,
-              data.milliseconds);
+  std::printf(
+      "boundary-aware reconstruction: %d features (%s); support over %dx%dx%d blocks "
+      "(%zu bytes), voxel probabilities %zu bytes, derived in %.1f ms\n",
+      data.features.count(), labels.c_str(), g[0], g[1], g[2], support, probabilities,
+      data.milliseconds);
 }
 
 void printNmd(const NmdVolume& nmd, const NmdUpdateStats& update) {
   std::string materials;
   for (const auto& m : nmd.materials) materials += (materials.empty() ? "" : ", ") + m;
   const NmdGrid& g = nmd.grid;
-  std::printf("neighbourhood meta-data: %s over %dx%dx%d blocks of %d^3 voxels%s (%zu bytes; "
-              "16^2-bin local histograms would take %zu); %d channel(s) computed in %.1f ms\n",
-              materials.c_str(), g.dims[0], g.dims[1], g.dims[2], g.options.blockSize,
-              g.options.overlap ? ", half-overlapping" : "", nmd.memoryBytes(),
-              nmd.histogramBytes(256) * nmd.materials.size(), update.materialsComputed,
-              update.milliseconds);
+  std::printf(
+      "neighbourhood meta-data: %s over %dx%dx%d blocks of %d^3 voxels%s (%zu bytes; "
+      "16^2-bin local histograms would take %zu); %d channel(s) computed in %.1f ms\n",
+      materials.c_str(), g.dims[0], g.dims[1], g.dims[2], g.options.blockSize,
+      g.options.overlap ? ", half-overlapping" : "", nmd.memoryBytes(),
+      nmd.histogramBytes(256) * nmd.materials.size(), update.materialsComputed,
+      update.milliseconds);
 }
 
 std::string joinChannels(const std::vector<std::string>& names) {
@@ -132,7 +140,8 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
   Frame frame = prepareFrame(
       scene, [&](TransferFunction& tf) { applyConditionOptions(o.conditions, tf); },
       stderrProgress());
-  for (const auto& w : frame.volume->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+  for (const auto& w : frame.volume->warnings)
+    std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
 
   RenderResult r;
   if (o.reference) {
@@ -170,8 +179,7 @@ RenderResult renderSingle(const RenderOptions& o, const Scene& scene) {
       if (stats.occupiedBrickFraction >= 0.0)
         std::printf("empty-space skipping: %.0f%% of bricks occupied under this TF -> %s\n",
                     100.0 * stats.occupiedBrickFraction,
-                    stats.key.emptySpaceSkipping ? "used"
-                                                 : "left out (it only pays below 85%)");
+                    stats.key.emptySpaceSkipping ? "used" : "left out (it only pays below 85%)");
       if (frame.job.nmd) printNmd(*frame.job.nmd, frame.nmdCache.lastUpdate());
       if (frame.job.boundary) printBoundaryAware(*frame.job.boundary);
       printVesselShift(frame);
@@ -240,6 +248,74 @@ RenderResult renderFused(const RenderOptions& o, const Scene& scene) {
   return r;
 }
 
+// The DCH as CSV, plus the complexity image and the log-scale histogram beside it as PNGs.
+void writeDch(const std::string& csv, const DepthComplexity& dc) {
+  const std::vector<std::uint64_t> hist = depthComplexityHistogram(dc);
+  writeDchCsv(csv, hist);
+  const std::filesystem::path p(csv);
+  const std::filesystem::path stem = p.parent_path() / p.stem();
+  writeDchPng(stem.string() + "-complexity.png", stem.string() + "-histogram.png", dc, hist);
+  std::fprintf(stderr,
+               "easel: depth complexity histogram -> %s (+ %s-complexity.png, "
+               "%s-histogram.png)\n",
+               csv.c_str(), stem.string().c_str(), stem.string().c_str());
+}
+
+// Translucent meshes (or --abuffer): the A-buffer, or its CPU reference.
+RenderResult renderHybrid(const RenderOptions& o, const Scene& scene) {
+  HybridFrame frame = prepareHybridFrame(scene);
+  for (const auto& v : frame.loaded.volumes)
+    for (const auto& w : v->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+  ABufferOptions options;
+  if (!o.abuffer.empty()) options.method = parseABufferMethod(o.abuffer);
+  options.peelArray = o.peelArray;
+  options.maxPoolBytes = std::size_t(o.poolMaxMiB * 1024.0 * 1024.0);
+  options.check();
+  RenderResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (o.reference) {
+    HybridReferenceStats stats;
+    r.image = renderHybridReference(frame.job, &stats);
+    r.ms = elapsed();
+    r.samples = stats.base.samples;
+    r.device = "CPU reference (double precision, complete fragment lists)";
+    r.variant = "abuffer-reference";
+    if (!o.dchFile.empty()) writeDch(o.dchFile, stats.depthComplexity);
+    return r;
+  }
+  auto ctx = gl::createHeadlessContext(backendFromOptions(o.common));
+  applyGpuBudget(o.common);
+  r.device = ctx->description();
+  ABufferRenderer renderer;
+  if (!o.dumpShaders.empty()) renderer.setShaderDumpDir(o.dumpShaders);
+  ABufferStats st;
+  r.image = renderer.render(frame.job, options, &st);
+  r.ms = elapsed();
+  r.samples = st.samples;
+  r.dispatchMs = st.resolveMilliseconds;
+  r.variant = std::string("abuffer-") + abufferMethodName(options.method);
+  const int w = frame.job.fused.settings.width, h = frame.job.fused.settings.height;
+  if (!o.dchFile.empty()) writeDch(o.dchFile, DepthComplexity{w, h, st.depthComplexity});
+  if (o.explain) {
+    std::printf("A-buffer: %s, %llu fragments (pool %zu, grown %d times), %llu dropped\n",
+                abufferMethodName(options.method), (unsigned long long)st.fragments,
+                st.poolCapacity, st.poolGrowths, (unsigned long long)st.dropped);
+    std::printf("  build %.2f ms, classify %.2f ms, resolve %.2f ms\n", st.buildMilliseconds,
+                st.classifyMilliseconds, st.resolveMilliseconds);
+    std::printf("  one program per non-empty bucket:\n");
+    for (const BucketReport& b : st.buckets)
+      std::printf("    %-5s array %4d: %7u pixels, %6u work groups, program %s\n",
+                  b.bucket.peel ? "peel" : "ppao", b.bucket.arraySize, b.population,
+                  b.dispatchGroups, b.program.c_str());
+    if (st.maxPasses > 1) std::printf("  deepest pixel: %u peeling passes\n", st.maxPasses);
+    printAllocations();
+  }
+  return r;
+}
+
 void run(const RenderOptions& o) {
   Scene scene = sceneForInput(o.input);
   if (!o.series.empty())
@@ -253,22 +329,29 @@ void run(const RenderOptions& o) {
   applyCommonOptions(o.common, scene.render);
   applyVesselOptions(o.vessels, scene);
   std::string output = o.output.empty() ? scene.output : o.output;
-  if (output.empty()) throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
+  if (output.empty())
+    throw Error("no output file: pass -o out.png (or set \"output\" in the scene)");
 
   refuseToOverwriteInputs(scene, output);
   refuseConditionOptionsForFusion(o.conditions, scene);
-  const RenderResult r = needsFusion(scene) ? renderFused(o, scene) : renderSingle(o, scene);
+  const bool hybrid = needsABuffer(scene) || !o.abuffer.empty();
+  if (!hybrid && !o.dchFile.empty())
+    throw Error(
+        "--dch reports the A-buffer's depth complexity: the scene has no translucent "
+        "mesh; pass --abuffer METHOD to draw it through the A-buffer");
+  const RenderResult r = hybrid               ? renderHybrid(o, scene)
+                         : needsFusion(scene) ? renderFused(o, scene)
+                                              : renderSingle(o, scene);
   const Image& image = r.image;
   writeImage(image, output);
-  std::fprintf(stderr, "easel: %s -> %s (%dx%d, %s, %.1f ms, %llu samples, %s)\n",
-               o.input.c_str(), output.c_str(), image.width, image.height, r.variant.c_str(), r.ms,
+  std::fprintf(stderr, "easel: %s -> %s (%dx%d, %s, %.1f ms, %llu samples, %s)\n", o.input.c_str(),
+               output.c_str(), image.width, image.height, r.variant.c_str(), r.ms,
                (unsigned long long)r.samples, r.device.c_str());
   if (!o.statsFile.empty()) {
-    const nlohmann::json stats = {{"input", o.input},     {"output", output},
-                                  {"width", image.width}, {"height", image.height},
-                                  {"ms", r.ms},           {"samples", r.samples},
-                                  {"variant", r.variant}, {"device", r.device},
-                                  {"dispatch_ms", r.dispatchMs}};
+    const nlohmann::json stats = {
+        {"input", o.input},       {"output", output},   {"width", image.width},
+        {"height", image.height}, {"ms", r.ms},         {"samples", r.samples},
+        {"variant", r.variant},   {"device", r.device}, {"dispatch_ms", r.dispatchMs}};
     std::ofstream s(o.statsFile);
     s << stats.dump(1) << "\n";
     if (!s) throw Error(o.statsFile + ": cannot write the stats file");
@@ -292,6 +375,20 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                   "Fused scenes (several volumes or meshes): bsp (default), brute-force (every "
                   "volume tested at every sample) or image (image-level intermixing baseline)")
       ->check(CLI::IsMember({"bsp", "brute-force", "image"}));
+  cmd->add_option("--abuffer", o->abuffer,
+                  "Draw through the A-buffer (default for scenes with translucent meshes, "
+                  "ppao+ppdp): static (one 64-entry array, drops deeper fragments), ppao "
+                  "(buckets by depth complexity), ppdp (per-pixel depth peeling) or ppao+ppdp")
+      ->check(CLI::IsMember({"static", "ppao", "ppdp", "ppao+ppdp"}));
+  cmd->add_option("--peel-array", o->peelArray, "Fragments per ppDP pass (default 8)")
+      ->check(CLI::Range(1, kMaxArraySize));
+  cmd->add_option("--abuffer-pool-max", o->poolMaxMiB,
+                  "Upper bound of the A-buffer fragment pool in MiB (default: the GPU's "
+                  "GL_MAX_SHADER_STORAGE_BLOCK_SIZE)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--dch", o->dchFile,
+                  "Write the A-buffer's depth complexity histogram as CSV, with the complexity "
+                  "image and the log-scale histogram as PNGs beside it");
   cmd->add_flag("--explain", o->explain,
                 "Print the shader key, compiled variants and live GPU allocations");
   cmd->add_option("--dump-shaders", o->dumpShaders, "Write every assembled shader variant here");

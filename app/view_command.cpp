@@ -32,7 +32,9 @@ ViewerScene loadForView(const ViewOptions& o, const std::string& input, const Pr
   refuseConditionOptionsForFusion(o.conditions, scene);
   ViewerScene v;
   v.input = input;
-  if (needsFusion(scene)) {
+  if (needsABuffer(scene)) {
+    v.hybrid = std::make_unique<HybridFrame>(prepareHybridFrame(scene));
+  } else if (needsFusion(scene)) {
     v.fused = std::make_unique<FusedFrame>(prepareFusedFrame(scene));
   } else {
     v.single = std::make_unique<Frame>(prepareFrame(

@@ -10,6 +10,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(DICOM REQUIRED)   # vtk-dicom
 # Debian 12's OpenImageIO CMake config wants /usr/bin/iconvert and OpenCV: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# minizip (zlib's contrib): TRX tractography files are zip archives (data/io/zip_archive.cpp).
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

@@ -19,7 +19,7 @@ min_execs="${FUZZ_MIN_EXECS:-1000}"
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(scene transfer_function tf_import spatial_rule volume_headers volume_file mesh_file
-           dicom_directory)
+           dicom_directory trx_file)
 fi
 jobs="${FUZZ_JOBS:-2}"
 cmake --preset sanitize > /dev/null

@@ -6,7 +6,8 @@ include(GoogleTest)
 set(EASEL_DATA_DIR_DEFAULT "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Root of the shared studies (overridable at run time by EASEL_DATA_DIR)")
 
-add_library(easel_test_support STATIC support/data_root.cpp support/golden.cpp support/unprivileged.cpp)
+add_library(easel_test_support STATIC support/data_root.cpp support/golden.cpp support/unprivileged.cpp
+  support/mesh_checks.cpp)
 target_include_directories(easel_test_support PUBLIC ${EASEL_ROOT})
 target_compile_definitions(easel_test_support PRIVATE
   EASEL_DATA_DIR_DEFAULT="${EASEL_DATA_DIR_DEFAULT}"
@@ -72,7 +73,7 @@ add_subdirectory(app)
 add_subdirectory(extremes)
 add_subdirectory(quality)
 add_subdirectory(fusion)
-add_subdirectory(channels)
+add_subdirectory(abuffer)
 if(EASEL_FUZZ)
   add_subdirectory(fuzz)
   add_dependencies(easel_unit_tests easel_fuzz_all)

@@ -2,8 +2,8 @@
 # quality, scripted input and the camera interaction (GL-free), loading off the render thread,
 # recent files, the Dear ImGui panel.
 add_library(easel_viewer progressive_quality.cpp event_script.cpp interaction.cpp
-            scene_loader.cpp recent_files.cpp viewer_panel.cpp viewer_window.cpp)
+            scene_loader.cpp recent_files.cpp viewer_panel.cpp abuffer_panel.cpp viewer_window.cpp)
 target_include_directories(easel_viewer PUBLIC ${EASEL_ROOT})
-target_link_libraries(easel_viewer PUBLIC easel_fusion easel_renderer easel_data
+target_link_libraries(easel_viewer PUBLIC easel_abuffer easel_fusion easel_renderer easel_data
   PRIVATE PkgConfig::IMGUI nlohmann_json::nlohmann_json)
 easel_warnings(easel_viewer)

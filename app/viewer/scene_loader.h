@@ -11,16 +11,19 @@
 #include <thread>
 
 #include "classify/progress.h"
+#include "fusion/abuffer/hybrid_frame.h"
 #include "fusion/render/fused_frame.h"
 #include "renderer/frame_setup.h"
 
 namespace easel {
 
-// What the window draws: the single-volume frame or the fused one.
+// What the window draws: the single-volume frame, the fused one, or the hybrid one (translucent
+// meshes, through the A-buffer). Exactly one is set.
 struct ViewerScene {
   std::string input;
   std::unique_ptr<Frame> single;
   std::unique_ptr<FusedFrame> fused;
+  std::unique_ptr<HybridFrame> hybrid;
 };
 
 using SceneLoadFunction = std::function<ViewerScene(const std::string& input, const Progress&)>;

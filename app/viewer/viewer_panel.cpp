@@ -59,7 +59,8 @@ void drawOrientationAxes(const Camera& camera) {
 }  // namespace
 
 PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
-                               const PanelFiles& files, const Camera& camera) {
+                               const PanelFiles& files, const Camera& camera,
+                               ABufferControls* abuffer) {
   PanelActions a;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -188,6 +189,7 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     }
     a.active |= ImGui::IsItemActive();
   }
+  if (abuffer && drawABufferSection(*abuffer)) a.changed = true;
   ImGui::End();
   drawOrientationAxes(camera);
   ImGui::Render();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/viewer/abuffer_panel.h"
 #include "app/viewer/progressive_quality.h"
 #include "data/standard_views.h"
 #include "renderer/render_job.h"
@@ -46,9 +47,11 @@ class ViewerPanel {
 
   // Builds and draws the panel over the current framebuffer. `job` may be null (fused scenes:
   // no per-volume controls yet).
-  // `camera` orients the patient axes drawn in the window's lower left corner.
+  // `camera` orients the patient axes drawn in the window's lower left corner. `abuffer` (hybrid
+  // scenes) shows the A-buffer section.
   PanelActions draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
-                    const PanelFiles& files, const Camera& camera);
+                    const PanelFiles& files, const Camera& camera,
+                    ABufferControls* abuffer = nullptr);
   // Whether ImGui wants the mouse (the pointer is over the panel): the camera ignores it then.
   bool wantsMouse() const;
 

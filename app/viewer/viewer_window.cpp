@@ -16,6 +16,7 @@
 #include "data/error.h"
 #include "data/image.h"
 #include "data/io/load_volume.h"
+#include "fusion/abuffer/abuffer_renderer.h"
 #include "fusion/render/fused_raycaster.h"
 #include "renderer/gl/context.h"
 #include "renderer/raycast/gpu_raycaster.h"
@@ -78,15 +79,32 @@ struct Shown {
   ViewerScene scene;
   std::unique_ptr<GpuRaycaster> raycaster;
   std::unique_ptr<FusedRaycaster> fusedRaycaster;
+  std::unique_ptr<ABufferRenderer> abuffer;
+  ABufferOptions abufferOptions;
+  ABufferStats abufferStats;
   RenderSettings full;  // the scene's quality; the job's settings hold the current rung's
   RenderSettings& settings() {
+    if (scene.hybrid) return scene.hybrid->job.fused.settings;
     return scene.fused ? scene.fused->job.settings : scene.single->job.settings;
   }
-  Camera& camera() { return scene.fused ? scene.fused->job.camera : scene.single->job.camera; }
+  Camera& camera() {
+    if (scene.hybrid) return scene.hybrid->job.fused.camera;
+    return scene.fused ? scene.fused->job.camera : scene.single->job.camera;
+  }
   Bounds bounds() const {
+    if (scene.hybrid) return fusedWorldBounds(scene.hybrid->loaded.job);
     return scene.fused ? fusedWorldBounds(scene.fused->job) : scene.single->volume->worldBounds();
   }
+  const Scene& source() const {
+    if (scene.hybrid) return scene.hybrid->loaded.scene;
+    return scene.fused ? scene.fused->scene : scene.single->scene;
+  }
   Image draw(double* ms) {
+    if (scene.hybrid) {
+      Image img = abuffer->render(scene.hybrid->job, abufferOptions, &abufferStats);
+      *ms = abufferStats.totalMilliseconds();
+      return img;
+    }
     if (scene.fused) {
       FusedStats stats;
       Image img = fusedRaycaster->render(scene.fused->job, &stats);
@@ -103,7 +121,9 @@ struct Shown {
 Shown show(ViewerScene scene, int width, int height) {
   Shown s;
   s.scene = std::move(scene);
-  if (s.scene.fused)
+  if (s.scene.hybrid)
+    s.abuffer = std::make_unique<ABufferRenderer>();
+  else if (s.scene.fused)
     s.fusedRaycaster = std::make_unique<FusedRaycaster>();
   else
     s.raycaster = std::make_unique<GpuRaycaster>();
@@ -116,7 +136,7 @@ Shown show(ViewerScene scene, int width, int height) {
 // The session as a scene `easel render` reproduces: the scene with the window's camera, full
 // settings and the panel's control values.
 void saveSession(const Shown& shown, const Camera& camera, const std::string& path) {
-  Scene session = shown.scene.fused ? shown.scene.fused->scene : shown.scene.single->scene;
+  Scene session = shown.source();
   session.camera = camera;
   session.render = shown.full;
   if (const Frame* f = shown.scene.single.get()) {
@@ -183,7 +203,9 @@ void runViewer(const ViewerConfig& config) {
   std::vector<ScriptEvent> events;
   if (!config.script.empty()) events = loadEventScript(config.script);  // before any window
   ViewerScene first = config.load(config.input, Progress{});
-  const RenderSettings& s0 = first.fused ? first.fused->job.settings : first.single->job.settings;
+  const RenderSettings& s0 = first.hybrid  ? first.hybrid->job.fused.settings
+                             : first.fused ? first.fused->job.settings
+                                           : first.single->job.settings;
   auto ctx = gl::createWindowContext(s0.width, s0.height, "Easel - " + config.input, true);
   GLFWwindow* win = ctx->window();
   Shown shown = show(std::move(first), s0.width, s0.height);
@@ -319,9 +341,10 @@ void runViewer(const ViewerConfig& config) {
       files.fraction = loader.fraction();
       files.stage = loader.stage();
       files.loadingInput = loader.input();
+      ABufferControls abuffer{&shown.abufferOptions, &shown.abufferStats};
       const PanelActions a =
           panel->draw(lastMs, quality, shown.scene.single ? &shown.scene.single->job : nullptr,
-                      files, ui->camera());
+                      files, ui->camera(), shown.scene.hybrid ? &abuffer : nullptr);
       try {
         if (a.saveScreenshot) {
           // The headless path at the chosen size: the same job, full quality.

@@ -23,6 +23,7 @@
 #include "data/io/load_volume.h"
 #include "data/io/legacy_vtk_check.h"
 #include "data/io/mesh_file_checks.h"
+#include "data/io/trx_file.h"
 #include "data/io/vtk_messages.h"
 #include "data/io/vtk_xml_check.h"
 
@@ -60,13 +61,14 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const fs::path& path, const std::string
     r->SetFileName(name.c_str());
     return r;
   }
-  throw InputError(name, "unknown mesh file extension '" + ext + "'; supported: .stl .obj .ply .vtp .vtk");
+  throw InputError(name, "unknown mesh file extension '" + ext + "'; supported: .stl .obj .ply .vtp .vtk .trx");
 }
 
 }  // namespace
 
 Mesh loadMesh(const fs::path& path) {
   const std::string ext = io::lowerExtension(path);
+  if (ext == ".trx") return loadTrx(path);  // streamlines: a zip archive or a directory
   vtkSmartPointer<vtkAlgorithm> reader = makeReader(path, ext);
   io::requireReadableFile(path, "mesh file");
   if (ext == ".stl") io::validateStl(path);

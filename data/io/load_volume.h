@@ -18,7 +18,8 @@ struct LoadOptions {
 // (.vti .vtk .mha .mhd .nrrd .nhdr .nii .nii.gz .dcm). Geometry ends up in LPS millimetres.
 Volume loadVolume(const std::filesystem::path& path, const LoadOptions& options = {});
 
-// .stl .obj .ply .vtp .vtk, triangulated; coordinates taken as world LPS mm.
+// .stl .obj .ply .vtp .vtk, triangulated; coordinates taken as world LPS mm. .trx (a zip archive
+// or a directory) through loadTrx (data/io/trx_file.h): streamlines, converted from RAS.
 Mesh loadMesh(const std::filesystem::path& path);
 
 // PNG (or anything OpenImageIO writes) from a float image, quantised with toUnorm8.

@@ -3,6 +3,8 @@
 # "Uncompress failed" and returns zeros otherwise).
 find_package(ZLIB REQUIRED)
 target_link_libraries(easel_data PRIVATE ZLIB::ZLIB)
+# minizip: TRX streamline files are zip archives (stored or deflated entries).
+target_link_libraries(easel_data PRIVATE PkgConfig::MINIZIP)
 target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/file_checks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/header_text.cpp
@@ -24,5 +26,10 @@ target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/nifti_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_mesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_file_checks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/zip_archive.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trx_entries.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trx_header.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trx_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/label_surface.cpp
   ${CMAKE_CURRENT_LIST_DIR}/image_file.cpp
 )

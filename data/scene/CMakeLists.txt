@@ -5,6 +5,7 @@ target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_parse.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_write.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/vessel_settings.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/atlas_settings.cpp
 )

@@ -140,6 +140,10 @@ std::string sceneDifference(const Scene& a, const Scene& b) {
     d(p + "file", a.meshes[i].file, b.meshes[i].file);
     d(p + "transform", a.meshes[i].transform, b.meshes[i].transform);
     d(p + "color", a.meshes[i].color, b.meshes[i].color);
+    d(p + "tube.radius", a.meshes[i].tubeRadius, b.meshes[i].tubeRadius);
+    d(p + "tube.sides", a.meshes[i].tubeSides, b.meshes[i].tubeSides);
+    d(p + "labels", a.meshes[i].labels, b.meshes[i].labels);
+    d(p + "smoothing", a.meshes[i].smoothing, b.meshes[i].smoothing);
   }
   d("transfer_functions.size", a.transferFunctions.size(), b.transferFunctions.size());
   for (const auto& [name, x] : a.transferFunctions) {

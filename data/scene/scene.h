@@ -137,9 +137,16 @@ struct VolumeEntry {
 };
 
 struct MeshEntry {
-  std::string file;
+  std::string file;       // a surface mesh, streamlines (.trx, .vtk lines) or a label volume
   glm::dmat4 transform{1.0};
-  glm::dvec4 color{1.0, 1.0, 1.0, 1.0};
+  glm::dvec4 color{1.0, 1.0, 1.0, 1.0};  // alpha < 1: translucent, drawn through the A-buffer
+  // "tube": streamlines are drawn as tubes of this radius (mm) and this many sides.
+  double tubeRadius = 0.5;
+  int tubeSides = 8;
+  // "labels": `file` is a label volume and the mesh is the surface of these label values
+  // (discrete flying edges), smoothed by "smoothing" windowed-sinc iterations.
+  std::vector<int> labels;
+  int smoothing = 0;
   std::string where;
 };
 

@@ -222,7 +222,7 @@ VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
 }
 
 MeshEntry Reader::mesh(const Json& j, const std::string& pointer) const {
-  checkKeys(j, pointer, {"file", "transform", "color"});
+  checkKeys(j, pointer, {"file", "transform", "color", "tube", "labels", "smoothing"});
   MeshEntry m;
   m.where = where(pointer);
   const Json* file = member(j, "file");
@@ -230,6 +230,24 @@ MeshEntry Reader::mesh(const Json& j, const std::string& pointer) const {
   m.file = path(*file, at(pointer, "file"));
   if (const Json* t = member(j, "transform")) m.transform = transform(*t, at(pointer, "transform"));
   if (const Json* c = member(j, "color")) m.color = rgba(*c, at(pointer, "color"));
+  if (const Json* t = member(j, "tube")) {
+    const std::string p = at(pointer, "tube");
+    checkKeys(*t, p, {"radius", "sides"});
+    if (const Json* r = member(*t, "radius")) m.tubeRadius = number(*r, at(p, "radius"), {1e-3, 100.0});
+    if (const Json* n = member(*t, "sides")) m.tubeSides = int(integer(*n, at(p, "sides"), 3, 256));
+  }
+  if (const Json* l = member(j, "labels")) {
+    const std::string p = at(pointer, "labels");
+    if (!l->is_array() || l->empty())
+      fail(p, "expected a list of label values (whole numbers), got " + describeJson(*l));
+    for (std::size_t i = 0; i < l->size(); ++i)
+      m.labels.push_back(int(integer((*l)[i], JsonLocator::child(p, i), -2147483647LL, 2147483647LL)));
+  }
+  if (const Json* n = member(j, "smoothing")) {
+    if (m.labels.empty())
+      fail(at(pointer, "smoothing"), "smooths label surfaces: give 'labels' too");
+    m.smoothing = int(integer(*n, at(pointer, "smoothing"), 0, 1000));
+  }
   return m;
 }
 

@@ -161,6 +161,10 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
       e["file"] = relativePath(m.file, baseDir, absolutize);
       if (!isIdentity(m.transform)) e["transform"] = matrix(m.transform);
       e["color"] = vec(m.color);
+      if (m.tubeRadius != MeshEntry().tubeRadius || m.tubeSides != MeshEntry().tubeSides)
+        e["tube"] = {{"radius", m.tubeRadius}, {"sides", m.tubeSides}};
+      if (!m.labels.empty()) e["labels"] = m.labels;
+      if (m.smoothing > 0) e["smoothing"] = m.smoothing;
       meshes.push_back(e);
     }
     j["meshes"] = meshes;

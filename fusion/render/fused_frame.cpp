@@ -4,8 +4,9 @@
 
 #include "data/channels.h"
 #include "data/error.h"
-#include "data/standard_views.h"
 #include "data/io/load_volume.h"
+#include "data/scene/scene_mesh.h"
+#include "data/standard_views.h"
 #include "renderer/frame_setup.h"
 
 namespace easel {
@@ -36,7 +37,7 @@ Camera defaultFusedCamera(const FusedJob& job) {
   return standardView(fusedWorldBounds(job), StandardView::Anterior, 30.0);
 }
 
-FusedFrame prepareFusedFrame(const Scene& scene) {
+FusedFrame loadFusedScene(const Scene& scene, std::vector<double>* meshOpacities) {
   FusedFrame f;
   f.scene = scene;
   f.job.settings = scene.render;
@@ -56,28 +57,30 @@ FusedFrame prepareFusedFrame(const Scene& scene) {
     fv.volume = f.volumes.back().get();
     fv.weight = e.weight;
     const std::string file = !e.phantom.empty() ? "phantom:" + e.phantom : e.file;
-    fv.name = (e.where.empty() ? "volumes[" + std::to_string(i) + "]" : e.where) + " (" +
-              file + ")";
+    fv.name =
+        (e.where.empty() ? "volumes[" + std::to_string(i) + "]" : e.where) + " (" + file + ")";
     f.job.volumes.push_back(std::move(fv));
     const TransferFunction tf = resolveTransferFunction(scene, e, *f.volumes.back());
     // A multi-channel volume takes part through the one channel its (1D) function reads; 2D
     // functions are refused by the fused job whatever the volume.
     if (f.volumes.back()->components() > 1 && !tf.is2D())
-      *f.volumes.back() = selectChannels(*f.volumes.back(), drawnChannels(e, *f.volumes.back(), tf));
+      *f.volumes.back() =
+          selectChannels(*f.volumes.back(), drawnChannels(e, *f.volumes.back(), tf));
     setTransferFunction(f.job, int(f.job.volumes.size()) - 1, tf);
   }
-  if (f.job.volumes.empty())
-    throw Error(scene.path + ": every volume of the scene is hidden (\"visible\": false); "
-                             "nothing to render");
+  if (f.job.volumes.empty() && (!meshOpacities || scene.meshes.empty()))
+    throw Error(scene.path +
+                ": every volume of the scene is hidden (\"visible\": false); "
+                "nothing to render");
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     const MeshEntry& e = scene.meshes[i];
     const std::string where = e.where.empty() ? "meshes[" + std::to_string(i) + "]" : e.where;
-    if (e.color.a < 1.0)
+    if (e.color.a < 1.0 && !meshOpacities)
       throw Error(where + ": the mesh is translucent (colour alpha " + std::to_string(e.color.a) +
-                  "); fused rendering draws opaque meshes only, translucent ones need the "
-                  "hybrid A-buffer renderer (not in this build yet): set alpha to 1");
-    auto mesh = std::make_unique<Mesh>(loadMesh(e.file));
-    for (glm::vec3& p : mesh->positions) p = glm::vec3(e.transform * glm::dvec4(glm::dvec3(p), 1.0));
+                  "); the fused renderer draws opaque meshes only, translucent ones are drawn "
+                  "by the hybrid A-buffer renderer (easel render --abuffer)");
+    if (meshOpacities) meshOpacities->push_back(e.color.a);
+    auto mesh = std::make_unique<Mesh>(loadSceneMesh(e));
     OpaqueMesh om;
     om.mesh = mesh.get();
     om.colour = glm::dvec3(e.color);
@@ -86,6 +89,11 @@ FusedFrame prepareFusedFrame(const Scene& scene) {
     f.job.meshes.push_back(om);
   }
   f.job.camera = scene.camera ? *scene.camera : defaultFusedCamera(f.job);
+  return f;
+}
+
+FusedFrame prepareFusedFrame(const Scene& scene) {
+  FusedFrame f = loadFusedScene(scene, nullptr);
   f.job.checkSupported();
   return f;
 }

@@ -26,6 +26,11 @@ struct FusedFrame {
 // translucent meshes (those are drawn by the hybrid A-buffer renderer, not by this one).
 FusedFrame prepareFusedFrame(const Scene& scene);
 
+// The loading half of prepareFusedFrame, without the fused job's checks: with meshOpacities,
+// translucent meshes are loaded too (their colour alpha appended there, in mesh order) and a
+// scene of meshes only is accepted; for the hybrid A-buffer frame.
+FusedFrame loadFusedScene(const Scene& scene, std::vector<double>* meshOpacities);
+
 // The world bounds of all the job's volumes and meshes, and the anterior view framing them.
 Bounds fusedWorldBounds(const FusedJob& job);
 Camera defaultFusedCamera(const FusedJob& job);

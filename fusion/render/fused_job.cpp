@@ -32,6 +32,18 @@ RenderJob FusedJob::volumeJob(int i) const {
 
 void FusedJob::checkSupported() const {
   if (volumes.empty()) throw Error("a fused frame needs at least one volume");
+  checkVolumesAndSettings();
+  for (const OpaqueMesh& m : meshes) {
+    if (!m.mesh || m.mesh->triangles.empty())
+      throw Error(m.name + ": the mesh has no triangles to draw (polylines are drawn by the "
+                           "hybrid A-buffer renderer)");
+    for (int c = 0; c < 3; ++c)
+      if (!(m.colour[c] >= 0.0 && m.colour[c] <= 1.0))
+        throw Error(m.name + ": colour components must lie in [0, 1]");
+  }
+}
+
+void FusedJob::checkVolumesAndSettings() const {
   if (int(volumes.size()) > kMaxFusedVolumes)
     throw Error("the scene has " + std::to_string(volumes.size()) +
                 " visible volumes; a fused frame samples at most " +
@@ -66,14 +78,6 @@ void FusedJob::checkSupported() const {
       throw Error(v.name + ": weight " + std::to_string(v.weight) + " is outside [0, 1]");
     if (!(v.opacityUnitDistance > 0.0))
       throw Error(v.name + ": opacity unit distance must be positive");
-  }
-  for (const OpaqueMesh& m : meshes) {
-    if (!m.mesh || m.mesh->triangles.empty())
-      throw Error(m.name + ": the mesh has no triangles to draw (polylines are drawn by the "
-                           "hybrid A-buffer renderer)");
-    for (int c = 0; c < 3; ++c)
-      if (!(m.colour[c] >= 0.0 && m.colour[c] <= 1.0))
-        throw Error(m.name + ": colour components must lie in [0, 1]");
   }
 }
 

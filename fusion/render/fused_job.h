@@ -76,6 +76,10 @@ struct FusedJob {
   // weights outside [0, 1], translucent or empty meshes, and settings fusion does not have
   // (analytic or 2D evaluation, pre-classification, pre-integration: single-volume only).
   void checkSupported() const;
+  // The same checks less the "at least one volume" rule and the meshes: the volume count and
+  // each volume's, and the settings. For jobs whose volumes are optional (the hybrid A-buffer
+  // frames of fusion/abuffer/hybrid_job.h).
+  void checkVolumesAndSettings() const;
 };
 
 // Sets volume i's TF and bakes its table at settings.tfTableSize.

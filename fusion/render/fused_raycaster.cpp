@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
-
 #include <glm/matrix.hpp>
+#include <optional>
 
 #include "data/error.h"
 #include "fusion/render/fused_params.h"
@@ -13,20 +12,6 @@
 #include "renderer/raycast/skip_grid.h"
 
 namespace easel {
-
-struct FusedRaycaster::VolumeUpload {
-  const void* bytes = nullptr;
-  std::size_t byteSize = 0;
-  std::uint64_t revision = 0;
-  VolumeTexture gpu;
-  MinMaxGrid grid;  // for the visible extent (kExtentBlock)
-  // The visible extent in index space, for the table and weight it was found with: finding it
-  // reads every brick, so it is redone only when those change (a TF edit), not per frame.
-  std::vector<glm::vec4> extentTable;
-  double extentLo = 0.0, extentHi = 0.0, extentWeight = -1.0;
-  std::optional<fusion::OrientedBox> extent;
-  bool used = false;
-};
 
 namespace {
 
@@ -44,55 +29,23 @@ bool sameBoxes(const std::vector<fusion::OrientedBox>& a,
   return true;
 }
 
-// A buffer that grows to fit and is rewritten each frame (regions change order with the eye).
-void writeBuffer(gl::Buffer& buffer, const void* data, std::size_t bytes, const char* label) {
-  bytes = std::max<std::size_t>(bytes, 16);  // SSBOs must not be empty
-  if (!buffer || buffer.size() < bytes) {
-    buffer = gl::Buffer();
-    buffer = gl::Buffer::create(bytes, nullptr, GL_DYNAMIC_STORAGE_BIT, label);
-  }
-  if (data) glNamedBufferSubData(buffer.id(), 0, GLsizeiptr(bytes), data);
-}
-
 }  // namespace
 
 FusedRaycaster::FusedRaycaster() {
   const gl::Context* context = gl::currentContext();
   if (!context) throw Error("the fused raycaster needs a current GL context");
-  maxSpecialised_ =
-      context->isSoftware() ? kSoftwareSpecialisedCombos : kMaxSpecialisedCombos;
+  maxSpecialised_ = context->isSoftware() ? kSoftwareSpecialisedCombos : kMaxSpecialisedCombos;
   params_ = gl::Buffer::create(sizeof(FusedParams), nullptr, GL_DYNAMIC_STORAGE_BIT,
                                "fused raycast parameters (uniform block)");
 }
 
 FusedRaycaster::~FusedRaycaster() = default;
 
-FusedRaycaster::VolumeUpload& FusedRaycaster::upload(const Volume& v) {
-  auto& slot = uploads_[&v];
-  // The revision catches voxels edited in place (same buffer, same size).
-  if (slot && slot->bytes == v.data() && slot->byteSize == v.byteSize() &&
-      slot->revision == v.revision()) {
-    slot->used = true;
-    return *slot;
-  }
-  slot.reset();  // free the old texture before allocating the new one (GPU budget)
-  auto vu = std::make_unique<VolumeUpload>();
-  vu->bytes = v.data();
-  vu->byteSize = v.byteSize();
-  vu->revision = v.revision();
-  vu->gpu = uploadVolumeTexture(v);
-  vu->grid = computeMinMaxGrid(v, kExtentBlock);
-  vu->used = true;
-  slot = std::move(vu);
-  return *slot;
-}
-
-bool FusedRaycaster::updateTree(const FusedJob& job, const std::vector<TfLut>& tables,
-                                double* ms) {
+bool FusedRaycaster::updateTree(const FusedJob& job, const std::vector<TfLut>& tables, double* ms) {
   FusedBoxes boxes;
   for (int i = 0; i < int(job.volumes.size()); ++i) {
     const FusedVolume& v = job.volumes[std::size_t(i)];
-    VolumeUpload& vu = *uploads_.at(v.volume);
+    FusedVolumeUploads::Entry& vu = volumes_.at(v.volume);
     const TfLut& table = tables[std::size_t(i)];
     if (vu.extentWeight != v.weight || vu.extentLo != table.lo || vu.extentHi != table.hi ||
         vu.extentTable != table.rgba) {
@@ -141,12 +94,10 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   if (n + 3 > units)
     throw LimitError("the fused frame needs " + std::to_string(n + 3) +
                      " texture units (one per volume, the TF tables, two for meshes); this GPU "
-                     "has GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS = " + std::to_string(units));
+                     "has GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS = " +
+                     std::to_string(units));
 
-  // Uploads: volumes not in this job are let go (GPU budget).
-  for (auto& [v, u] : uploads_) u->used = false;
-  for (const FusedVolume& v : job.volumes) upload(*v.volume);
-  std::erase_if(uploads_, [](const auto& e) { return !e.second->used; });
+  volumes_.sync(job.volumes);  // volumes not in this job are let go (GPU budget)
 
   // Each volume's table for this step, used by the extents and uploaded below.
   std::vector<TfLut> tables;
@@ -186,58 +137,18 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
       rects.push_back(projectedRect(r.cell.vertices, job.camera, s.width, s.height));
     }
   const RegionTiles tiles = binRegions(rects, s.width, s.height);
-  writeBuffer(tileOffsetsBuffer_, tiles.offsets.data(), tiles.offsets.size() * 4,
-              "fused region tiles (offsets)");
-  writeBuffer(tileEntriesBuffer_, tiles.entries.data(), tiles.entries.size() * 4,
-              "fused region tiles (entries)");
+  gl::writeBuffer(tileOffsetsBuffer_, tiles.offsets.data(), tiles.offsets.size() * 4,
+                  "fused region tiles (offsets)");
+  gl::writeBuffer(tileEntriesBuffer_, tiles.entries.data(), tiles.entries.size() * 4,
+                  "fused region tiles (entries)");
   st.tileEntries = tiles.entries.size();
-  writeBuffer(regionsBuffer_, regions.data(), regions.size() * sizeof(FusedRegionRecord),
-              "fused BSP regions (front-to-back)");
-  writeBuffer(planesBuffer_, planes.data(), planes.size() * sizeof(glm::vec4),
-              "fused BSP region planes");
+  gl::writeBuffer(regionsBuffer_, regions.data(), regions.size() * sizeof(FusedRegionRecord),
+                  "fused BSP regions (front-to-back)");
+  gl::writeBuffer(planesBuffer_, planes.data(), planes.size() * sizeof(glm::vec4),
+                  "fused BSP region planes");
 
-  // Per-volume records and TF tables (one row each, all settings.tfTableSize wide).
   const double dt = job.worldStep();
-  const int tableSize = int(tables[0].rgba.size());
-  std::vector<FusedVolumeRecord> records;
-  std::vector<glm::vec4> tableTexels;
-  for (int i = 0; i < n; ++i) {
-    const FusedVolume& fv = job.volumes[std::size_t(i)];
-    const TfLut& t = tables[std::size_t(i)];
-    if (int(t.rgba.size()) != tableSize)
-      throw Error(fv.name + ": its TF table has " + std::to_string(t.rgba.size()) +
-                  " entries, the first volume's " + std::to_string(tableSize) +
-                  "; fused tables must share one size");
-    tableTexels.insert(tableTexels.end(), t.rgba.begin(), t.rgba.end());
-    FusedVolumeRecord rec{};
-    const glm::dmat4 w2i = glm::inverse(fv.volume->voxelToWorld);
-    rec.worldToIndex = glm::mat4(w2i);
-    rec.gradientToWorld = glm::mat4(glm::dmat4(glm::transpose(glm::dmat3(w2i))));
-    const auto& d = fv.volume->dims();
-    rec.dims = glm::ivec4(d[0], d[1], d[2], 0);
-    rec.valueMap = uploads_.at(fv.volume)->gpu.valueMap;
-    const double scale = double(tableSize - 1) / (t.hi - t.lo);
-    rec.table = glm::vec4(float(t.lo), float(scale), float(tableSize), float(i));
-    rec.sampling = glm::vec4(float(fv.weight), float(dt / fv.opacityUnitDistance), 0.0f, 0.0f);
-    records.push_back(rec);
-  }
-  writeBuffer(volumesBuffer_, records.data(), records.size() * sizeof(FusedVolumeRecord),
-              "fused volume records");
-  if (!tables_ || tableTexels != tablesContents_) {
-    if (!tables_ || tablesSize_ != glm::ivec2(tableSize, n)) {
-      tables_ = gl::Texture();
-      tablesSize_ = glm::ivec2(tableSize, n);
-      tables_ = gl::Texture::create2D(GL_RGBA32F, tableSize, n, tableTexels.size() * 16,
-                                      "fused TF tables (" + std::to_string(n) + " x " +
-                                          std::to_string(tableSize) + ")");
-    }
-    glTextureSubImage2D(tables_.id(), 0, 0, 0, tableSize, n, GL_RGBA, GL_FLOAT,
-                        tableTexels.data());
-    glTextureParameteri(tables_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTextureParameteri(tables_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl::checkError("uploading the fused TF tables");
-    tablesContents_ = std::move(tableTexels);
-  }
+  volumes_.write(job.volumes, tables, dt);
 
   if (!job.meshes.empty()) {
     if (!meshPass_) meshPass_ = std::make_unique<MeshPass>();
@@ -248,8 +159,8 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   FusedParams p{};
   setCameraRays(p, job.camera, s.width, s.height);
   p.background = glm::vec4(s.background);
-  p.march = glm::vec4(float(dt), float(s.earlyTermination), 0.0f,
-                      job.camera.orthographic ? 1.0f : 0.0f);
+  p.march =
+      glm::vec4(float(dt), float(s.earlyTermination), 0.0f, job.camera.orthographic ? 1.0f : 0.0f);
   const ShadingParams& sp = job.shadingParams;
   p.shadingCoeffs = glm::vec4(sp.ambient, sp.diffuse, sp.specular, sp.shininess);
   p.imageSize = glm::ivec4(s.width, s.height, int(regions.size()), n);
@@ -258,14 +169,11 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
 
   glUseProgram(prog.id());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, volumesBuffer_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, regionsBuffer_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, planesBuffer_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, tileOffsetsBuffer_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, tileEntriesBuffer_.id());
-  for (int i = 0; i < n; ++i)
-    glBindTextureUnit(GLuint(i), uploads_.at(job.volumes[std::size_t(i)].volume)->gpu.texture.id());
-  glBindTextureUnit(GLuint(n), tables_.id());
+  volumes_.bind(job.volumes);
   if (meshPass_ && !job.meshes.empty()) {
     glBindTextureUnit(GLuint(n + 1), meshPass_->colour().id());
     glBindTextureUnit(GLuint(n + 2), meshPass_->rayT().id());

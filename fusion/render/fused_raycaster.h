@@ -16,6 +16,7 @@
 #include "fusion/bsp/bsp_tree.h"
 #include "fusion/render/fused_job.h"
 #include "fusion/render/fused_shader_key.h"
+#include "fusion/render/fused_volume_uploads.h"
 #include "fusion/render/mesh_pass.h"
 #include "fusion/render/visible_boxes.h"
 #include "renderer/gl/objects.h"
@@ -64,13 +65,11 @@ class FusedRaycaster {
   int maxSpecialisedCombos() const { return maxSpecialised_; }
 
  private:
-  struct VolumeUpload;
-  VolumeUpload& upload(const Volume& v);
   // Rebuilds the tree if the boxes (from each volume's table, `tables`) differ from the last
   // frame's; returns whether it did.
   bool updateTree(const FusedJob& job, const std::vector<TfLut>& tables, double* ms);
 
-  std::map<const Volume*, std::unique_ptr<VolumeUpload>> uploads_;
+  FusedVolumeUploads volumes_;
   shader::ProgramCache<FusedShaderKey> programs_{"fusion/fused.comp.glsl"};
   FusedBoxes boxes_;
   fusion::BspTree tree_;
@@ -78,10 +77,7 @@ class FusedRaycaster {
   std::vector<std::uint32_t> regionMasks_;  // per region of tree_: volume mask ...
   std::vector<double> regionShares_;        // ... and cell volume
   std::unique_ptr<MeshPass> meshPass_;
-  gl::Texture tables_;
-  std::vector<glm::vec4> tablesContents_;
-  glm::ivec2 tablesSize_{0, 0};  // entries per table, tables
-  gl::Buffer params_, volumesBuffer_, regionsBuffer_, planesBuffer_;
+  gl::Buffer params_, regionsBuffer_, planesBuffer_;
   gl::Buffer tileOffsetsBuffer_, tileEntriesBuffer_;
   FrameOutput output_{"fused"};
   int maxSpecialised_ = kMaxSpecialisedCombos;

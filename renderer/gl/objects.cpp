@@ -1,6 +1,7 @@
 // RAII GL objects, the live allocation registry and the GPU memory budget.
 #include "renderer/gl/objects.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -211,6 +212,15 @@ Texture& Texture::operator=(Texture&& o) noexcept {
 }
 
 // ---- Buffer ----
+
+void writeBuffer(Buffer& buffer, const void* data, std::size_t bytes, const std::string& label) {
+  const std::size_t storage = std::max<std::size_t>(bytes, 16);
+  if (!buffer || buffer.size() < storage) {
+    buffer = Buffer();  // free the old one first (GPU budget)
+    buffer = Buffer::create(storage, nullptr, GL_DYNAMIC_STORAGE_BIT, label);
+  }
+  if (data && bytes > 0) glNamedBufferSubData(buffer.id(), 0, GLsizeiptr(bytes), data);
+}
 
 Buffer Buffer::create(std::size_t bytes, const void* data, GLbitfield flags, std::string label) {
   const std::string what = "buffer '" + label + "' (" + std::to_string(bytes) + " bytes)";

@@ -71,6 +71,10 @@ class Buffer {
   std::size_t bytes_ = 0;
   int registryId_ = -1;
 };
+// A dynamic-storage buffer that grows to fit `bytes` (at least 16: SSBOs must not be empty) and
+// is rewritten from `data` when that is not null; for per-frame contents.
+void writeBuffer(Buffer& buffer, const void* data, std::size_t bytes, const std::string& label);
+
 
 // A linked program. Compilation and link errors throw easel::Error with the driver log mapped
 // back to `file(line)` of the .glsl sources (see shader/assembler.h).

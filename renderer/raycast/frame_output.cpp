@@ -1,6 +1,7 @@
 #include "renderer/raycast/frame_output.h"
 
 #include <chrono>
+#include <limits>
 
 #include "data/camera.h"
 
@@ -36,6 +37,12 @@ void FrameOutput::bind(int width, int height) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counter_.id());
   glBindImageTexture(0, colour_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(1, depth_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+}
+
+void FrameOutput::clear(const glm::vec4& background) {
+  const float inf = std::numeric_limits<float>::infinity();
+  glClearTexImage(colour_.id(), 0, GL_RGBA, GL_FLOAT, &background[0]);
+  glClearTexImage(depth_.id(), 0, GL_RED, GL_FLOAT, &inf);
 }
 
 double FrameOutput::dispatch() {

@@ -42,6 +42,9 @@ class FrameOutput {
   // glDispatchCompute + barrier + glFinish; wall-clock ms, because llvmpipe answers
   // GL_TIME_ELAPSED queries on compute dispatches with ~0.
   double dispatch();
+  // Fills the bound images with the background and depth +inf: for passes that write only some
+  // pixels (the A-buffer resolves each bucket's pixels).
+  void clear(const glm::vec4& background);
   Image readBack() const;
   std::uint32_t samples() const;
 

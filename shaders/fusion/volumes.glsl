@@ -49,8 +49,9 @@ vec3 volumeGradientWorld(int i, vec3 p) {
 // each texture access names a fixed unit.
 void addVolumeSample(int i, vec3 pw, vec3 rayDir, inout SampleMix m) {
   vec3 p = (V[i].worldToIndex * vec4(pw, 1.0)).xyz;
-#ifdef FUSION_BRUTE_FORCE
-  // The brute-force variant tests every volume's box at every sample.
+#if defined(FUSION_BRUTE_FORCE) || defined(FUSION_BOX_TEST)
+  // The brute-force variant (and the A-buffer resolve, whose intervals come from rasterised
+  // proxies) tests every volume's box at every sample.
   if (any(lessThan(p, vec3(-0.5))) || any(greaterThan(p, vec3(V[i].dims.xyz) - 0.5))) return;
 #endif
   float value = volumeValue(i, p);

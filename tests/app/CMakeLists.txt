@@ -1,5 +1,5 @@
 easel_add_test(NAME easel_cli_tests
-  SOURCES cli_test.cpp cli_channels_test.cpp
+  SOURCES cli_test.cpp cli_channels_test.cpp cli_abuffer_test.cpp
   LIBS easel_data nlohmann_json::nlohmann_json
   LABELS gpu)
 target_compile_definitions(easel_cli_tests PRIVATE EASEL_EXE="$<TARGET_FILE:easel>")

@@ -466,7 +466,7 @@ TEST(CliFusion, FusedSceneRendersInEveryModeAndMatchesTheReference) {
   EXPECT_NE(easel("render " + fusedScene() + " --fusion nope -o x.png").exitCode, 0);
 }
 
-TEST(CliFusion, OpaqueMeshesFromFilesAndTranslucentOnesRefused) {
+TEST(CliFusion, OpaqueMeshesFusedTranslucentOnesThroughTheABuffer) {
   const auto obj = scratch("plate.obj");
   std::ofstream(obj) << "v -40 -60 -40\nv 40 -60 -40\nv 40 -60 40\nv -40 -60 40\nf 1 2 3\nf 1 3 4\n";
   auto scene = [&](double alpha) {
@@ -482,9 +482,8 @@ TEST(CliFusion, OpaqueMeshesFromFilesAndTranslucentOnesRefused) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("-meshes"), std::string::npos) << r.output;
   r = easel("render " + scene(0.5) + " --size 32x32 -o " + scratch("mesh-t.png").string());
-  EXPECT_NE(r.exitCode, 0);
-  EXPECT_NE(r.output.find("/meshes/0"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("translucent"), std::string::npos) << r.output;
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("abuffer-ppao+ppdp"), std::string::npos) << r.output;
 }
 
 TEST(CliFusion, ViewerShowsFusedScenes) {

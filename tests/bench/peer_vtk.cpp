@@ -4,13 +4,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
+#include "data/error.h"
 #include "data/io/load_volume.h"
 #include "tests/support/data_root.h"
-
 
 namespace easel::bench {
 
@@ -44,54 +43,63 @@ nlohmann::json transferFunctionSpec(const RenderJob& job) {
 
 // The keys all volumes of a frame share: camera, size, step, shading, background, kernel.
 nlohmann::json viewSpec(const RenderJob& job) {
-  const Camera& cam = job.camera;
   const ShadingParams& sp = job.shadingParams;
-  return {
-      {"camera",
-       {{"eye", {cam.eye.x, cam.eye.y, cam.eye.z}},
-        {"target", {cam.target.x, cam.target.y, cam.target.z}},
-        {"up", {cam.up.x, cam.up.y, cam.up.z}},
-        {"fov_y_degrees", cam.fovYDegrees}}},
-      {"size", {job.settings.width, job.settings.height}},
-      {"sample_distance_mm", job.worldStep()},
-      {"shading", job.settings.shading},
-      {"shading_material",
-       {{"ambient", sp.ambient},
-        {"diffuse", sp.diffuse},
-        {"specular", sp.specular},
-        {"specular_power", sp.shininess}}},
-      {"background",
-       {job.settings.background.r, job.settings.background.g, job.settings.background.b}},
-      {"interpolation", job.settings.kernel == Kernel::Nearest ? "nearest" : "linear"}};
+  return {{"camera", peerCameraSpec(job.camera)},
+          {"size", {job.settings.width, job.settings.height}},
+          {"sample_distance_mm", job.worldStep()},
+          {"shading", job.settings.shading},
+          {"shading_material",
+           {{"ambient", sp.ambient},
+            {"diffuse", sp.diffuse},
+            {"specular", sp.specular},
+            {"specular_power", sp.shininess}}},
+          {"background",
+           {job.settings.background.r, job.settings.background.g, job.settings.background.b}},
+          {"interpolation", job.settings.kernel == Kernel::Nearest ? "nearest" : "linear"}};
 }
 
 nlohmann::json specFor(const RenderJob& job, const std::string& raw) {
   nlohmann::json spec = viewSpec(job);
-  spec["volume"] = volumeSpec(*job.volume, raw);
-  spec["transfer_function"] = transferFunctionSpec(job);
+  addPeerVolumeSpec(spec, job, raw);
   return spec;
 }
 
-void writeRaw(const Volume& v, const std::filesystem::path& path) {
-  std::ofstream f(path, std::ios::binary);
-  f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.byteSize()));
+}  // namespace
+
+nlohmann::json peerViewSpec(const RenderJob& job) { return viewSpec(job); }
+
+nlohmann::json peerCameraSpec(const Camera& cam) {
+  return {{"eye", {cam.eye.x, cam.eye.y, cam.eye.z}},
+          {"target", {cam.target.x, cam.target.y, cam.target.z}},
+          {"up", {cam.up.x, cam.up.y, cam.up.z}},
+          {"fov_y_degrees", cam.fovYDegrees}};
 }
 
-// Runs the peer on a spec already written to workDir/name.spec.json, removes `raws`, and reads
-// back its result.
-PeerResult runPeerScript(const std::filesystem::path& workDir, const std::string& name,
-                         const std::vector<std::filesystem::path>& raws, int frames, int warmup) {
+void addPeerVolumeSpec(nlohmann::json& spec, const RenderJob& job, const std::string& raw) {
+  spec["volume"] = volumeSpec(*job.volume, raw);
+  spec["transfer_function"] = transferFunctionSpec(job);
+}
+
+void writeRawVoxels(const Volume& v, const std::filesystem::path& path) {
+  std::ofstream f(path, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.byteSize()));
+  if (!f) throw Error("cannot write the peer's voxels to " + path.string());
+}
+
+PeerResult runPeerScript(const std::string& script, const std::filesystem::path& workDir,
+                         const std::string& name, const std::vector<std::filesystem::path>& raws,
+                         int frames, int warmup) {
   PeerResult r;
   const std::filesystem::path spec = workDir / (name + ".spec.json");
   const std::filesystem::path out = workDir / (name + ".vtk.json");
   const std::filesystem::path png = workDir / (name + ".vtk.png");
   const std::filesystem::path log = workDir / (name + ".vtk.log");
   std::ostringstream cmd;
-  cmd << "xvfb-run -a /usr/bin/python3 '"
-      << (test::sourceRoot() / "tests/peers/vtk_raycast.py").string() << "'"
+  cmd << "xvfb-run -a /usr/bin/python3 '" << (test::sourceRoot() / "tests/peers" / script).string()
+      << "'"
       << " --spec '" << spec.string() << "' --out-json '" << out.string() << "' --out-png '"
-      << png.string() << "' --frames " << frames << " --warmup " << warmup << " > '"
-      << log.string() << "' 2>&1";
+      << png.string() << "' --frames " << frames << " --warmup " << warmup << " > '" << log.string()
+      << "' 2>&1";
   const int rc = std::system(cmd.str().c_str());
   for (const auto& raw : raws) std::filesystem::remove(raw);
   if (rc != 0) {
@@ -107,9 +115,12 @@ PeerResult runPeerScript(const std::filesystem::path& workDir, const std::string
   r.minMs = j.at("min_ms").get<double>();
   r.renderer = j.value("renderer", "");
   r.image = readImage(png);
+  r.result = j;
   r.ran = true;
   return r;
 }
+
+namespace {
 
 // Why job k cannot share the peer's frame with job 0, or "" when it can.
 std::string frameMismatch(const RenderJob& first, const RenderJob& job, std::size_t k) {
@@ -136,9 +147,8 @@ std::string frameMismatch(const RenderJob& first, const RenderJob& job, std::siz
 
 }  // namespace
 
-PeerResult runVtkPeer(const RenderJob& job,
-                      const std::filesystem::path& workDir, const std::string& name, int frames,
-                      int warmup) {
+PeerResult runVtkPeer(const RenderJob& job, const std::filesystem::path& workDir,
+                      const std::string& name, int frames, int warmup) {
   PeerResult r;
   if (job.camera.orthographic) {
     r.error = "the VTK peer spec has no orthographic camera";
@@ -146,11 +156,11 @@ PeerResult runVtkPeer(const RenderJob& job,
   }
   std::filesystem::create_directories(workDir);
   const std::filesystem::path raw = workDir / (name + ".raw");
-  writeRaw(*job.volume, raw);
+  writeRawVoxels(*job.volume, raw);
   // Absolute: the peer resolves relative raw paths against the spec's folder.
   std::ofstream(workDir / (name + ".spec.json"))
       << specFor(job, std::filesystem::absolute(raw).string()).dump(1);
-  return runPeerScript(workDir, name, {raw}, frames, warmup);
+  return runPeerScript("vtk_raycast.py", workDir, name, {raw}, frames, warmup);
 }
 
 PeerResult runVtkMultiPeer(const std::vector<const RenderJob*>& jobs,
@@ -177,8 +187,9 @@ PeerResult runVtkMultiPeer(const std::vector<const RenderJob*>& jobs,
   }
   if (view.settings.shading) {
     // vtk_raycast.py refuses it too; saying so here avoids writing the volumes for nothing.
-    r.error = "the VTK multi-volume peer renders unshaded only: VTK 9.1's multi-volume lighting "
-              "mixes coordinate frames (tests/peers/README.md, \"Multi-volume specs\")";
+    r.error =
+        "the VTK multi-volume peer renders unshaded only: VTK 9.1's multi-volume lighting "
+        "mixes coordinate frames (tests/peers/README.md, \"Multi-volume specs\")";
     return r;
   }
   std::filesystem::create_directories(workDir);
@@ -187,16 +198,15 @@ PeerResult runVtkMultiPeer(const std::vector<const RenderJob*>& jobs,
   std::vector<std::filesystem::path> raws;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const std::filesystem::path raw = workDir / (name + ".vol" + std::to_string(k) + ".raw");
-    writeRaw(*jobs[k]->volume, raw);
+    writeRawVoxels(*jobs[k]->volume, raw);
     raws.push_back(raw);
-    nlohmann::json entry =
-        volumeSpec(*jobs[k]->volume, std::filesystem::absolute(raw).string());
+    nlohmann::json entry = volumeSpec(*jobs[k]->volume, std::filesystem::absolute(raw).string());
     entry["transfer_function"] = transferFunctionSpec(*jobs[k]);
     volumes.push_back(std::move(entry));
   }
   spec["volumes"] = std::move(volumes);
   std::ofstream(workDir / (name + ".spec.json")) << spec.dump(1);
-  return runPeerScript(workDir, name, raws, frames, warmup);
+  return runPeerScript("vtk_raycast.py", workDir, name, raws, frames, warmup);
 }
 
 }  // namespace easel::bench

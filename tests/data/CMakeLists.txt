@@ -3,6 +3,8 @@ add_subdirectory(dicom)
 add_subdirectory(phantom)
 add_subdirectory(scene)
 add_subdirectory(histogram)
+add_subdirectory(mesh_input)
+add_subdirectory(geometry)
 
 # assembleChannels / selectChannels / channelIndex on volumes built in memory.
 easel_add_test(NAME easel_channels_tests SOURCES channels_test.cpp LABELS unit)

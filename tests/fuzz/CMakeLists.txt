@@ -2,7 +2,7 @@
 # the real parser. scripts/fuzz.sh runs them for a bounded time with -print_final_stats; the
 # fuzz_regress_* tests replay the committed seeds and every crash ever found (tests/fuzz/seeds).
 set(EASEL_FUZZ_TARGETS scene transfer_function tf_import spatial_rule volume_headers
-    volume_file mesh_file dicom_directory)
+    volume_file mesh_file dicom_directory trx_file)
 set(fuzz_libs_scene easel_data easel_tf)
 set(fuzz_libs_transfer_function easel_tf)
 set(fuzz_libs_tf_import easel_tf)
@@ -11,6 +11,7 @@ set(fuzz_libs_volume_headers easel_data)
 set(fuzz_libs_volume_file easel_data)
 set(fuzz_libs_mesh_file easel_data)
 set(fuzz_libs_dicom_directory easel_data)
+set(fuzz_libs_trx_file easel_data)
 
 add_custom_target(easel_fuzz_all)
 foreach(t IN LISTS EASEL_FUZZ_TARGETS)

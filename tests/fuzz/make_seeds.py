@@ -5,8 +5,11 @@ inputs that get past the first checks. Targets whose first byte picks a format g
 (see each fuzz_*.cpp). Crash reproducers found by scripts/fuzz.sh go into the same folders, named
 crash-*, and stay there as regression inputs. Plain Python: no packages needed."""
 import pathlib
+import io
+import json
 import shutil
 import struct
+import zipfile
 
 root = pathlib.Path(__file__).resolve().parent
 repo = root.parent.parent
@@ -97,6 +100,47 @@ put("mesh_file", "tri.vtp", b"\4" + b'<?xml version="1.0"?>\n<VTKFile type="Poly
     b'format="ascii">0 0 0 1 0 0 0 1 0</DataArray></Points><Polys><DataArray type="Int32" '
     b'Name="connectivity" format="ascii">0 1 2</DataArray><DataArray type="Int32" '
     b'Name="offsets" format="ascii">3</DataArray></Polys></Piece></PolyData></VTKFile>\n')
+# TRX streamlines: the first byte's low bit picks a .trx zip archive (0) or a directory (1) whose
+# files the rest holds, split at each "EASELENTRY", each "<name>\n<bytes>".
+def trx_entries(position_type, offset_type, sentinel):
+    lines = [[(1, 2, 3), (1.5, 2, 3), (2, 2.5, 3), (2, 3, 3.5)], [(-4, 0, 8), (-4, 1, 8)],
+             [(10, -10, 0.25), (10, -9, 0), (11, -9, -0.5)]]
+    points = [c for line in lines for p in line for c in p]
+    starts = [0]
+    for line in lines:
+        starts.append(starts[-1] + len(line))
+    if not sentinel:
+        starts.pop()
+    header = {"DIMENSIONS": [20, 30, 40],
+              "VOXEL_TO_RASMM": [[2, 0, 0, -20], [0, 2, 0, -30], [0, 0, 2, -40], [0, 0, 0, 1]],
+              "NB_VERTICES": len(points) // 3, "NB_STREAMLINES": len(lines)}
+    codes = {"float16": "e", "float32": "f", "float64": "d", "uint32": "I", "uint64": "Q"}
+    return [("header.json", json.dumps(header).encode()),
+            ("positions.3." + position_type,
+             struct.pack("<%d%s" % (len(points), codes[position_type]), *points)),
+            ("offsets." + offset_type,
+             struct.pack("<%d%s" % (len(starts), codes[offset_type]), *starts)),
+            ("dps/", b""), ("dps/weight.float32", struct.pack("<3f", 0.5, 1, 2)),
+            ("groups/", b""), ("groups/AF_L.uint32", struct.pack("<2I", 0, 2))]
+
+
+def trx_zip(entries, method):
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w") as z:
+        for name, data in entries:
+            info = zipfile.ZipInfo(name, date_time=(2024, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_STORED if name.endswith("/") else method
+            z.writestr(info, data)
+    return out.getvalue()
+
+
+put("trx_file", "stored.trx", b"\0" + trx_zip(trx_entries("float32", "uint32", True),
+                                               zipfile.ZIP_STORED))
+put("trx_file", "deflated.trx", b"\2" + trx_zip(trx_entries("float16", "uint64", False),
+                                                 zipfile.ZIP_DEFLATED))
+put("trx_file", "directory", b"\1" + b"EASELENTRY".join(
+    name.encode() + b"\n" + data for name, data in trx_entries("float64", "uint32", False)
+    if "/" not in name))
 # DICOM directories: the input is split at each "EASELSLICE" into the files of one folder.
 # A 3-slice 8x6 CT series in explicit VR little endian, written by hand (no packages here).
 def dicom_element(group, element, vr, value):

@@ -30,7 +30,9 @@ const std::string kScene = R"({
     {"phantom": "partial-volume", "psf_sigma": 0}
   ],
   "meshes": [{"file": "/abs/tube.vtp", "color": [0.1, 0.2, 0.3, 0.4],
-              "transform": [1, 0, 0, 5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}],
+              "transform": [1, 0, 0, 5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]},
+             {"file": "tracts.trx", "color": [1, 0.5, 0, 0.3], "tube": {"radius": 0.7, "sides": 5}},
+             {"file": "masks.nii.gz", "labels": [3, -2, 7], "smoothing": 15}],
   "transfer_functions": {
     "a/b~c": {"points": [[-1000, 0, 0, 0, 0], [0.1, 0.3333333333333333, 0.5, 1, 0.01]],
               "opacity_unit_distance": 0.7},
