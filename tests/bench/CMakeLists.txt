@@ -12,6 +12,7 @@ set_tests_properties(bench_smoke_raycast PROPERTIES LABELS "bench-smoke" TIMEOUT
   ENVIRONMENT "LP_NUM_THREADS=2")
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/fusion.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/abuffer.cmake)
 
 add_executable(easel_bench_tf tf_bench.cpp)
 target_link_libraries(easel_bench_tf PRIVATE easel_renderer easel_data easel_tf
