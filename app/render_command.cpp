@@ -58,7 +58,7 @@ struct RenderOptions {
   std::string statsFile;
   std::string fusion = "bsp";
   std::string abuffer;  // empty: the A-buffer only for scenes with translucent meshes
-  int peelArray = 8;
+  int peelArray = 0;  // 0: ABufferOptions' defaults
   double poolMaxMiB = 0.0;
   std::string dchFile;
   bool reference = false;
@@ -268,7 +268,7 @@ RenderResult renderHybrid(const RenderOptions& o, const Scene& scene) {
     for (const auto& w : v->warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
   ABufferOptions options;
   if (!o.abuffer.empty()) options.method = parseABufferMethod(o.abuffer);
-  options.peelArray = o.peelArray;
+  if (o.peelArray > 0) options.peelArray = options.deepPeelArray = o.peelArray;
   options.maxPoolBytes = std::size_t(o.poolMaxMiB * 1024.0 * 1024.0);
   options.check();
   RenderResult r;
@@ -335,6 +335,9 @@ void run(const RenderOptions& o) {
   refuseToOverwriteInputs(scene, output);
   refuseConditionOptionsForFusion(o.conditions, scene);
   const bool hybrid = needsABuffer(scene) || !o.abuffer.empty();
+  if (hybrid && o.fusion != "bsp")
+    throw Error("--fusion " + o.fusion + " compares the fused renderer's baselines; this scene is " +
+                "drawn through the A-buffer (translucent meshes): compare with --abuffer METHOD");
   if (!hybrid && !o.dchFile.empty())
     throw Error(
         "--dch reports the A-buffer's depth complexity: the scene has no translucent "

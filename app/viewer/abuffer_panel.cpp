@@ -22,7 +22,7 @@ bool drawABufferSection(ABufferControls& c) {
     o.method = ABufferMethod(method);
     changed = true;
   }
-  if (o.method == ABufferMethod::PpDP || o.method == ABufferMethod::PpAOPpDP) {
+  if (o.method == ABufferMethod::PpDP) {
     int m = o.peelArray;
     if (ImGui::SliderInt("peel array", &m, 1, 256, "%d", ImGuiSliderFlags_Logarithmic)) {
       o.peelArray = std::clamp(m, 1, kMaxArraySize);

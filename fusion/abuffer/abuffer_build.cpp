@@ -37,16 +37,19 @@ void appendTriangle(std::vector<glm::vec3>& data, const glm::vec3& a, const glm:
   }
 }
 
-// The box [-0.5, dims - 0.5] of a volume in world space, corner i = bits (x, y, z).
-std::array<glm::dvec3, 8> boxCorners(const Volume& v) {
+// An index-space box of a volume in world space, corner i = bits (x, y, z).
+std::array<glm::dvec3, 8> boxCorners(const Volume& v, const glm::dvec3& lo, const glm::dvec3& hi) {
   std::array<glm::dvec3, 8> c;
-  const auto& d = v.dims();
   for (int i = 0; i < 8; ++i) {
-    const glm::dvec3 idx((i & 1) ? d[0] - 0.5 : -0.5, (i & 2) ? d[1] - 0.5 : -0.5,
-                         (i & 4) ? d[2] - 0.5 : -0.5);
+    const glm::dvec3 idx((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
     c[std::size_t(i)] = glm::dvec3(v.voxelToWorld * glm::dvec4(idx, 1.0));
   }
   return c;
+}
+
+std::array<glm::dvec3, 8> boxCorners(const Volume& v) {
+  const auto& d = v.dims();
+  return boxCorners(v, glm::dvec3(-0.5), glm::dvec3(d[0] - 0.5, d[1] - 0.5, d[2] - 0.5));
 }
 
 void uniformMatrix(GLuint p, const char* name, const glm::mat4& m) {
@@ -117,7 +120,8 @@ std::pair<double, double> ABufferBuild::depthRange(const HybridJob& job) {
   return {near, far};
 }
 
-void ABufferBuild::draw(const HybridJob& job, FragmentPool& pool) {
+void ABufferBuild::draw(const HybridJob& job, const std::vector<ProxyBox>& proxies,
+                        FragmentPool& pool) {
   const int w = job.fused.settings.width, h = job.fused.settings.height;
   if (w != width_ || h != height_) {
     glNamedFramebufferParameteri(framebuffer_.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, w);
@@ -153,8 +157,12 @@ void ABufferBuild::draw(const HybridJob& job, FragmentPool& pool) {
 
   if (!job.fused.volumes.empty()) {
     std::vector<glm::vec3> data;
-    for (const FusedVolume& v : job.fused.volumes) {
-      const auto c = boxCorners(*v.volume);
+    std::vector<int> drawn;  // volumes with a proxy
+    for (int i = 0; i < int(job.fused.volumes.size()); ++i) {
+      const ProxyBox& proxy = proxies.at(std::size_t(i));
+      if (proxy.empty()) continue;  // its function shows nothing: no fragment at all
+      drawn.push_back(i);
+      const auto c = boxCorners(*job.fused.volumes[std::size_t(i)].volume, proxy.lo, proxy.hi);
       // Two triangles per face; the winding does not matter (no culling, the entry or exit
       // is decided from the ray's analytic crossings).
       static constexpr int kFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
@@ -173,14 +181,17 @@ void ABufferBuild::draw(const HybridJob& job, FragmentPool& pool) {
     uniformMatrix(pp, "viewProjection", vp);
     glUseProgram(pp);
     glBindVertexArray(proxyVao_.id());
-    for (int i = 0; i < int(job.fused.volumes.size()); ++i) {
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
+      const int i = drawn[k];
       const Volume& v = *job.fused.volumes[std::size_t(i)].volume;
+      const ProxyBox& proxy = proxies[std::size_t(i)];
       uniformMatrix(pp, "proxyWorldToIndex", glm::mat4(glm::inverse(v.voxelToWorld)));
-      const auto& d = v.dims();
-      glProgramUniform3f(pp, glGetUniformLocation(pp, "proxyHi"), float(d[0] - 0.5),
-                         float(d[1] - 0.5), float(d[2] - 0.5));
+      glProgramUniform3f(pp, glGetUniformLocation(pp, "proxyLo"), float(proxy.lo.x),
+                         float(proxy.lo.y), float(proxy.lo.z));
+      glProgramUniform3f(pp, glGetUniformLocation(pp, "proxyHi"), float(proxy.hi.x),
+                         float(proxy.hi.y), float(proxy.hi.z));
       glProgramUniform1ui(pp, glGetUniformLocation(pp, "object"), job.proxyObject(i));
-      glDrawArrays(GL_TRIANGLES, i * 36, 36);
+      glDrawArrays(GL_TRIANGLES, GLint(k * 36), 36);
     }
   }
   glBindVertexArray(0);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fusion/abuffer/hybrid_job.h"
+#include "fusion/abuffer/proxy_boxes.h"
 #include "renderer/gl/objects.h"
 
 namespace easel {
@@ -17,9 +18,9 @@ class ABufferBuild {
  public:
   // A GL 4.5 context must be current for the lifetime of this object.
   ABufferBuild();
-  // Draws the job's meshes and proxies into `pool` (bound, begun for this frame's size) with
-  // the frame parameters already on uniform binding 0.
-  void draw(const HybridJob& job, FragmentPool& pool);
+  // Draws the job's meshes and the volumes' proxies (one per volume, empty ones skipped) into
+  // `pool` (begun for this frame's size) with the frame parameters on uniform binding 0.
+  void draw(const HybridJob& job, const std::vector<ProxyBox>& proxies, FragmentPool& pool);
 
   // Near and far planes along the view axis that hold the job's meshes and boxes.
   static std::pair<double, double> depthRange(const HybridJob& job);

@@ -35,6 +35,7 @@ void ABufferOptions::check() const {
   };
   checkSize(staticArray, "static array size");
   checkSize(peelArray, "peeling array size");
+  if (deepPeelArray != 0) checkSize(deepPeelArray, "deep peeling array size");
   if (bucketSizes.empty()) throw Error("ppAO needs at least one bucket size");
   if (int(bucketSizes.size()) > kMaxBuckets - 1)
     throw Error("ppAO takes at most " + std::to_string(kMaxBuckets - 1) + " bucket sizes, got " +
@@ -60,7 +61,8 @@ std::vector<BucketSpec> bucketPlan(const ABufferOptions& o) {
     case ABufferMethod::PpAO:
     case ABufferMethod::PpAOPpDP:
       for (int s : o.bucketSizes) plan.push_back({s, false});
-      if (o.method == ABufferMethod::PpAOPpDP) plan.push_back({o.peelArray, true});
+      if (o.method == ABufferMethod::PpAOPpDP)
+        plan.push_back({o.deepPeelArray > 0 ? o.deepPeelArray : o.bucketSizes.back(), true});
       break;
   }
   return plan;

@@ -21,7 +21,9 @@ struct ABufferOptions {
   ABufferMethod method = ABufferMethod::PpAOPpDP;
   int staticArray = 64;                                      // Static
   std::vector<int> bucketSizes{4, 8, 16, 32, 64, 128, 256};  // PpAO, ascending
-  int peelArray = 8;                                         // PpDP, and PpAOPpDP's deep pixels
+  int peelArray = 8;                                         // PpDP
+  int deepPeelArray = 0;  // PpAOPpDP's pixels deeper than the largest bucket; 0: that bucket's
+                          // size (few passes: each pass costs a dispatch and a list scan)
   std::size_t initialPoolFragments = 0;  // 0: four per pixel; the pool grows to fit
   std::size_t maxPoolBytes = 0;          // 0: GL_MAX_SHADER_STORAGE_BLOCK_SIZE and the budget
 

@@ -31,7 +31,8 @@ std::int64_t firstSampleAtOrAfter(double t, double dt) {
 }
 
 // The walk of hybrid_job.h over `fragments` (sorted by key), after truncation.
-RayResult resolve(const HybridJob& job, const FusedSampling& prep, const Ray& ray,
+RayResult resolve(const HybridJob& job, const FusedSampling& prep,
+                  const std::vector<ProxyBox>& proxies, const Ray& ray,
                   const std::vector<Fragment>& fragments, const HybridReferenceOptions& options,
                   HybridRayStats* stats) {
   RayResult r;
@@ -50,7 +51,7 @@ RayResult resolve(const HybridJob& job, const FusedSampling& prep, const Ray& ra
   std::vector<BoxSpan> spans(nv);
   std::uint32_t active = 0;
   for (std::size_t v = 0; v < nv; ++v) {
-    spans[v] = indexBoxSpan(prep.volumes[v].worldToIndex, prep.volumes[v].volume->dims(), ray);
+    spans[v] = indexBoxSpan(prep.volumes[v].worldToIndex, proxies[v], ray);
     if (spans[v].hit() && spans[v].t0 < 0.0 && spans[v].t1 >= 0.0) active |= 1u << v;
   }
 
@@ -120,8 +121,11 @@ RayResult resolve(const HybridJob& job, const FusedSampling& prep, const Ray& ra
 RayResult traceHybridReferenceRay(const HybridJob& job, const Ray& worldRay,
                                   const HybridReferenceOptions& options, HybridRayStats* stats) {
   checkOptions(options);
-  const std::vector<Fragment> fragments = collectFragments(job, worldRay);  // validates
-  return resolve(job, prepareFusedSampling(job.fused), worldRay, fragments, options, stats);
+  job.checkSupported();
+  const std::vector<ProxyBox> proxies = proxyBoxes(job.fused);
+  const std::vector<Fragment> fragments = collectFragments(job, worldRay, proxies);
+  return resolve(job, prepareFusedSampling(job.fused), proxies, worldRay, fragments, options,
+                 stats);
 }
 
 Image renderHybridReference(const HybridJob& job, HybridReferenceStats* stats, int threads,
@@ -143,7 +147,7 @@ Image renderHybridReference(const HybridJob& job, HybridReferenceStats* stats, i
     for (int x = 0; x < w; ++x) {
       const Ray ray = collector.collect(x, y, fragments);
       HybridRayStats rs;
-      const RayResult r = resolve(job, prep, ray, fragments, options, &rs);
+      const RayResult r = resolve(job, prep, collector.proxies(), ray, fragments, options, &rs);
       const double a = r.rgba.a;
       img.at(x, y) =
           glm::vec4(glm::dvec3(r.rgba) + (1.0 - a) * glm::dvec3(bg), a + (1.0 - a) * bg.a);

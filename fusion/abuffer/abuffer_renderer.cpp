@@ -58,11 +58,23 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
   // Volumes and the frame parameters (the build's proxies read the camera rays too).
   volumes_.sync(job.fused.volumes);
   const double dt = n > 0 ? job.fused.worldStep() : 1.0;
+  // Each volume's proxy: the bricks its table can show (the same boxes as the reference's).
+  std::vector<ProxyBox> proxies;
+  std::vector<glm::vec4> proxyRecords;
   if (n > 0) {
     std::vector<TfLut> tables;
     for (int i = 0; i < n; ++i) tables.push_back(job.fused.classificationTable(i));
     volumes_.write(job.fused.volumes, tables, dt);
+    for (int i = 0; i < n; ++i) {
+      const auto& extent =
+          volumes_.visibleExtent(job.fused.volumes[std::size_t(i)], tables[std::size_t(i)]);
+      proxies.push_back(extent ? ProxyBox{extent->lo, extent->hi} : ProxyBox{});
+      proxyRecords.push_back(glm::vec4(glm::vec3(proxies.back().lo), 0.0f));
+      proxyRecords.push_back(glm::vec4(glm::vec3(proxies.back().hi), 0.0f));
+    }
   }
+  gl::writeBuffer(proxyBoxes_, proxyRecords.data(), proxyRecords.size() * sizeof(glm::vec4),
+                  "A-buffer proxy boxes (index space)");
   FusedParams p{};
   setCameraRays(p, job.fused.camera, s.width, s.height);
   p.background = glm::vec4(s.background);
@@ -80,7 +92,7 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
                                                   : std::max<std::size_t>(4 * pixels, 1024));
   for (;;) {
     pool_->begin(s.width, s.height);
-    build_->draw(job, *pool_);
+    build_->draw(job, proxies, *pool_);
     const std::size_t produced = pool_->allocated();
     st.fragments = produced;
     if (produced <= pool_->capacity()) break;
@@ -109,6 +121,7 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
   volumes_.bind(job.fused.volumes);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 13, pixelStats_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, proxyBoxes_.id());
   for (int b = 0; b < int(plan.size()); ++b) {
     if (populations[std::size_t(b)] == 0) continue;  // the DCH has no pixel for this size
     ResolveShaderKey key;

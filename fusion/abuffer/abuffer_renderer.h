@@ -71,7 +71,7 @@ class ABufferRenderer {
   std::unique_ptr<PixelBuckets> buckets_;
   FusedVolumeUploads volumes_;
   shader::ProgramCache<ResolveShaderKey> programs_{"abuffer/resolve.comp.glsl"};
-  gl::Buffer params_, pixelStats_, peelStates_;
+  gl::Buffer params_, pixelStats_, peelStates_, proxyBoxes_;
   FrameOutput output_{"abuffer"};
 };
 

@@ -41,14 +41,14 @@ void sortByKey(std::vector<Fragment>& fragments) {
 
 }  // namespace
 
-BoxSpan indexBoxSpan(const glm::dmat4& worldToIndex, const std::array<int, 3>& dims,
-                     const Ray& worldRay) {
+BoxSpan indexBoxSpan(const glm::dmat4& worldToIndex, const ProxyBox& box, const Ray& worldRay) {
+  if (box.empty()) return {0.0, -1.0};
   const glm::dvec3 o(worldToIndex * glm::dvec4(worldRay.origin, 1.0));
   const glm::dvec3 d(worldToIndex * glm::dvec4(worldRay.dir, 0.0));
   double t0 = -std::numeric_limits<double>::infinity();
   double t1 = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
-    const double lo = -0.5, hi = dims[std::size_t(a)] - 0.5;
+    const double lo = box.lo[a], hi = box.hi[a];
     if (d[a] == 0.0) {
       // Parallel to the slab: inside or a miss. A ray exactly on a face counts as inside
       // (renderer/reference/ray_box.h).
@@ -75,6 +75,11 @@ void appendProxyFragments(std::uint32_t object, const BoxSpan& span, std::vector
 
 std::vector<Fragment> collectFragments(const HybridJob& job, const Ray& worldRay) {
   job.checkSupported();
+  return collectFragments(job, worldRay, proxyBoxes(job.fused));
+}
+
+std::vector<Fragment> collectFragments(const HybridJob& job, const Ray& worldRay,
+                                       const std::vector<ProxyBox>& proxies) {
   std::vector<Fragment> out;
   for (std::uint32_t mi = 0; mi < job.meshes.size(); ++mi) {
     const Mesh& m = *job.meshes[mi].mesh;
@@ -85,8 +90,9 @@ std::vector<Fragment> collectFragments(const HybridJob& job, const Ray& worldRay
   }
   for (int v = 0; v < int(job.fused.volumes.size()); ++v) {
     const Volume& vol = *job.fused.volumes[std::size_t(v)].volume;
-    appendProxyFragments(job.proxyObject(v),
-                         indexBoxSpan(glm::inverse(vol.voxelToWorld), vol.dims(), worldRay), out);
+    appendProxyFragments(
+        job.proxyObject(v),
+        indexBoxSpan(glm::inverse(vol.voxelToWorld), proxies.at(std::size_t(v)), worldRay), out);
   }
   sortByKey(out);
   return out;
@@ -99,8 +105,9 @@ FragmentCollector::FragmentCollector(const HybridJob& job, int threads) : job_(j
   if (width_ <= 0 || height_ <= 0)
     throw Error("the image is " + std::to_string(width_) + "x" + std::to_string(height_) +
                 "; width and height must be positive");
-  for (const FusedVolume& v : job.fused.volumes)
-    boxes_.push_back({glm::inverse(v.volume->voxelToWorld), v.volume->dims()});
+  proxies_ = proxyBoxes(job.fused);
+  for (std::size_t v = 0; v < job.fused.volumes.size(); ++v)
+    boxes_.push_back({glm::inverse(job.fused.volumes[v].volume->voxelToWorld), proxies_[v]});
   tilesX_ = (width_ + kTileSize - 1) / kTileSize;
   tilesY_ = (height_ + kTileSize - 1) / kTileSize;
 
@@ -164,7 +171,7 @@ Ray FragmentCollector::collect(int x, int y, std::vector<Fragment>& out) const {
   }
   for (std::size_t v = 0; v < boxes_.size(); ++v)
     appendProxyFragments(job_.proxyObject(int(v)),
-                         indexBoxSpan(boxes_[v].worldToIndex, boxes_[v].dims, ray), out);
+                         indexBoxSpan(boxes_[v].worldToIndex, boxes_[v].proxy, ray), out);
   sortByKey(out);
   return ray;
 }

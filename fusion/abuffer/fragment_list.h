@@ -13,6 +13,7 @@
 
 #include "data/camera.h"
 #include "fusion/abuffer/hybrid_job.h"
+#include "fusion/abuffer/proxy_boxes.h"
 #include "fusion/render/region_tiles.h"
 
 namespace easel {
@@ -31,8 +32,7 @@ struct BoxSpan {
   double t1 = -1.0;
   bool hit() const { return t1 >= t0; }
 };
-BoxSpan indexBoxSpan(const glm::dmat4& worldToIndex, const std::array<int, 3>& dims,
-                     const Ray& worldRay);
+BoxSpan indexBoxSpan(const glm::dmat4& worldToIndex, const ProxyBox& box, const Ray& worldRay);
 
 // Appends the proxy fragments of the volume box with this object id: the entry when it lies
 // ahead (t0 >= 0), the exit when it does (t1 >= 0); nothing for a miss.
@@ -41,6 +41,9 @@ void appendProxyFragments(std::uint32_t object, const BoxSpan& span, std::vector
 // Every fragment of one ray, sorted by key: each triangle of every mesh tested (Moller-Trumbore,
 // two-sided, t >= 0), then the volumes' proxies. Validates the job (HybridJob::checkSupported).
 std::vector<Fragment> collectFragments(const HybridJob& job, const Ray& worldRay);
+// The same with the volumes' proxies (proxyBoxes(job.fused)) computed once by the caller.
+std::vector<Fragment> collectFragments(const HybridJob& job, const Ray& worldRay,
+                                       const std::vector<ProxyBox>& proxies);
 
 // The per-pixel lists of job.fused.camera's image (settings.width x settings.height): the
 // triangles are projected and binned into tiles once (a triangle with a vertex on or behind the
@@ -54,6 +57,8 @@ class FragmentCollector {
   int height() const { return height_; }
   // Pixel (x, y)'s fragments sorted by key into `out` (cleared first); returns its ray.
   Ray collect(int x, int y, std::vector<Fragment>& out) const;
+  // The volumes' proxies the lists were made with.
+  const std::vector<ProxyBox>& proxies() const { return proxies_; }
 
  private:
   struct Entry {
@@ -63,7 +68,7 @@ class FragmentCollector {
   };
   struct Box {
     glm::dmat4 worldToIndex{1.0};
-    std::array<int, 3> dims{};
+    ProxyBox proxy;
   };
   const HybridJob& job_;
   int width_ = 0, height_ = 0;
@@ -71,6 +76,7 @@ class FragmentCollector {
   std::vector<std::size_t> tileOffsets_;  // tile t holds entries [tileOffsets_[t], [t + 1])
   std::vector<Entry> entries_;            // within a tile in (mesh, triangle) order
   std::vector<Box> boxes_;
+  std::vector<ProxyBox> proxies_;
 };
 
 // Every pixel's fragment list (row-major, y = 0 at the top), built on up to `threads` workers

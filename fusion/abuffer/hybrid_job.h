@@ -5,8 +5,9 @@
 //
 // Image model (docs/abuffer.md):
 //  - every ray crosses an ordered list of fragments: one per mesh triangle it hits (two-sided,
-//    t >= 0) and, for every volume box it meets, an entry fragment where it enters (only when
-//    that lies ahead, t0 >= 0) and an exit fragment where it leaves (t1 >= 0); t is the ray
+//    t >= 0) and, for every volume's proxy box it meets (the part of the volume's box its TF can
+//    show: fusion/abuffer/proxy_boxes.h), an entry fragment where it enters (only when that
+//    lies ahead, t0 >= 0) and an exit fragment where it leaves (t1 >= 0); t is the ray
 //    parameter of data/camera.h, and a fragment's depth complexity counts all of them;
 //  - fragments are ordered by FragmentKey: t rounded to float (what the GPU stores; fragments at
 //    the same float depth are coplanar), then object, then primitive. The key is unique within

@@ -45,18 +45,10 @@ bool FusedRaycaster::updateTree(const FusedJob& job, const std::vector<TfLut>& t
   FusedBoxes boxes;
   for (int i = 0; i < int(job.volumes.size()); ++i) {
     const FusedVolume& v = job.volumes[std::size_t(i)];
-    FusedVolumeUploads::Entry& vu = volumes_.at(v.volume);
-    const TfLut& table = tables[std::size_t(i)];
-    if (vu.extentWeight != v.weight || vu.extentLo != table.lo || vu.extentHi != table.hi ||
-        vu.extentTable != table.rgba) {
-      vu.extent = visibleBox(*v.volume, vu.grid, table, v.weight);
-      vu.extentTable = table.rgba;
-      vu.extentLo = table.lo;
-      vu.extentHi = table.hi;
-      vu.extentWeight = v.weight;
-    }
-    if (!vu.extent) continue;
-    fusion::OrientedBox b = *vu.extent;
+    const std::optional<fusion::OrientedBox>& extent =
+        volumes_.visibleExtent(v, tables[std::size_t(i)]);
+    if (!extent) continue;
+    fusion::OrientedBox b = *extent;
     b.indexToWorld = v.volume->voxelToWorld;  // the transform may change without the TF
     boxes.boxes.push_back(b);
     boxes.volumeOf.push_back(i);

@@ -29,6 +29,20 @@ FusedVolumeUploads::Entry& FusedVolumeUploads::upload(const Volume& v) {
   return *slot;
 }
 
+const std::optional<fusion::OrientedBox>& FusedVolumeUploads::visibleExtent(const FusedVolume& v,
+                                                                            const TfLut& table) {
+  Entry& e = at(v.volume);
+  if (e.extentWeight != v.weight || e.extentLo != table.lo || e.extentHi != table.hi ||
+      e.extentTable != table.rgba) {
+    e.extent = visibleBox(*v.volume, e.grid, table, v.weight);
+    e.extentTable = table.rgba;
+    e.extentLo = table.lo;
+    e.extentHi = table.hi;
+    e.extentWeight = v.weight;
+  }
+  return e.extent;
+}
+
 void FusedVolumeUploads::sync(const std::vector<FusedVolume>& volumes) {
   for (auto& [v, e] : entries_) e->used = false;
   for (const FusedVolume& v : volumes) upload(*v.volume);

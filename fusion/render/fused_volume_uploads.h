@@ -36,6 +36,9 @@ class FusedVolumeUploads {
   // Uploads the volumes not on the GPU yet (or edited since) and lets go of the others.
   void sync(const std::vector<FusedVolume>& volumes);
   Entry& at(const Volume* v) { return *entries_.at(v); }
+  // The index box of the bricks `table` (with the volume's weight) can give opacity
+  // (visibleBox), found again only when the table or weight changed.
+  const std::optional<fusion::OrientedBox>& visibleExtent(const FusedVolume& v, const TfLut& table);
 
   // The records and table texture for these volumes, their tables (one per volume, all the
   // same size) and the common step dt. Throws easel::Error when table sizes differ.

@@ -14,7 +14,7 @@ flat in vec3 normal;
 uniform uint object;
 #ifdef PROXY
 uniform mat4 proxyWorldToIndex;
-uniform vec3 proxyHi;  // dims - 0.5; the box is [-0.5, proxyHi] in index space
+uniform vec3 proxyLo, proxyHi;  // the proxy box in index space (fusion/abuffer/proxy_boxes.h)
 #else
 uniform vec4 meshColour;   // rgb, opacity
 uniform vec2 meshShading;  // ambient, diffuse
@@ -30,7 +30,7 @@ void main() {
 #ifdef PROXY
   vec3 oi = (proxyWorldToIndex * vec4(o, 1.0)).xyz;
   vec3 di = (proxyWorldToIndex * vec4(d, 0.0)).xyz;
-  vec2 span = intersectBox(oi, di, vec3(-0.5), proxyHi);
+  vec2 span = intersectBox(oi, di, proxyLo, proxyHi);
   uint primitive;
   if (span.y >= span.x) {
     // The nearer of the two analytic crossings is the one this face stands for.

@@ -22,10 +22,16 @@ void compositeSample(inout Walk w, vec3 rgb, float a, float t) {
 }
 
 #if FUSION_VOLUMES > 0
+// Each volume's proxy box in index space (fusion/abuffer/proxy_boxes.h); lo > hi: none.
+struct ProxyBox {
+  vec4 lo, hi;
+};
+layout(std430, binding = 16) readonly buffer ProxyBoxes { ProxyBox X[]; };
+
 vec2 volumeSpan(int i, vec3 o, vec3 d) {
   vec3 oi = (V[i].worldToIndex * vec4(o, 1.0)).xyz;
   vec3 di = (V[i].worldToIndex * vec4(d, 0.0)).xyz;
-  return intersectBox(oi, di, vec3(-0.5), vec3(V[i].dims.xyz) - 0.5);
+  return intersectBox(oi, di, X[i].lo.xyz, X[i].hi.xyz);
 }
 
 // Samples k in [kFirst, kLast] of the active volumes.

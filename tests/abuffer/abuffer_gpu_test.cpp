@@ -131,6 +131,30 @@ TEST_F(ABufferGpuTest, EveryMethodResolvesTheReferenceOrder) {
   }
 }
 
+// Z-fighting: the build appends fragments in whatever order llvmpipe's threads reach them (the
+// atomic counter's order differs from run to run), but the key orders them; five renders of
+// coplanar meshes of different colours are identical to the last bit, and show the colour
+// order the mesh indices give (the last mesh drawn over the first).
+TEST_F(ABufferGpuTest, CoplanarMeshesResolveTheSameFromRunToRun) {
+  HybridScene s;
+  axisCamera(s.job, 40, false);
+  const glm::dvec3 colours[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}};
+  for (const glm::dvec3& c : colours) s.addMesh(quadY(-20.0, -15.3, 14.1, -13.2, 12.7), {c, 0.6});
+  const Image first = renderer().render(s.job, optionsFor(ABufferMethod::PpAOPpDP));
+  for (int run = 0; run < 4; ++run) {
+    ABufferRenderer fresh;  // a new pool: other allocation order
+    const Image again = fresh.render(s.job, optionsFor(ABufferMethod::PpDP));
+    ASSERT_EQ(maxChannelDifference(first, again), 0.0) << "run " << run;
+  }
+  // Front to back by mesh index: red composited first, so it dominates.
+  const glm::vec4 centre = first.at(20, 20);
+  EXPECT_GT(centre.r, centre.g);
+  EXPECT_GT(centre.g, centre.b);
+  HybridReferenceStats ref;
+  const Image want = renderHybridReference(s.job, &ref, 2);
+  EXPECT_LE(maxChannelDifference(first, want), 1e-4);
+}
+
 // One pixel with 10,000 fragments (9,998 quads and a volume's two proxies) peeled with M = 8:
 // exactly ceil(10000 / 8) = 1250 passes, every fragment resolved once in the reference's order.
 TEST_F(ABufferGpuTest, PeelingTenThousandFragmentsTakesCeilNOverMPasses) {
@@ -236,14 +260,13 @@ TEST_F(ABufferGpuTest, PoolGrowsFromOneFragmentAndRefusesPastItsCap) {
 }
 
 // The deepest known-complexity scene: 1000 layers at 64x64 (4.1M fragments, within the
-// 128 MiB pool llvmpipe allows). ppAO+ppDP resolves all of them (the deep pixels peel, here 256
-// per pass to keep the test short); the static baseline keeps 64 and drops 936 per pixel.
+// 128 MiB pool llvmpipe allows). ppAO+ppDP resolves all of them (the deep pixels peel 256 per
+// pass, the largest bucket's size); the static baseline keeps 64 and drops 936 per pixel.
 TEST_F(ABufferGpuTest, ThousandLayersAtSixtyFour) {
   const glm::dvec3 c(0.3, 0.6, 0.9);
   const double a = 0.004;
   HybridScene s = parallelQuads(1000, 64, true, c, a);
-  ABufferOptions deep = optionsFor(ABufferMethod::PpAOPpDP);
-  deep.peelArray = 256;
+  const ABufferOptions deep = optionsFor(ABufferMethod::PpAOPpDP);
   for (const ABufferOptions& o : {deep, optionsFor(ABufferMethod::Static)}) {
     SCOPED_TRACE(abufferMethodName(o.method));
     ABufferStats st;

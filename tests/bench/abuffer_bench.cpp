@@ -90,7 +90,6 @@ std::vector<Method> methods() {
   m[2].options.peelArray = 8;
   m[3].label = "ppao+ppdp";
   m[3].options.method = ABufferMethod::PpAOPpDP;
-  m[3].options.peelArray = 8;
   return m;
 }
 
