@@ -1,7 +1,8 @@
-// The A-buffer on real data: the arcuate tracts of a pyAFQ example (TRX, 508 streamlines, as
-// translucent tubes) inside their b0 volume (scenes/dwi-tracts-hybrid.json), against the CPU
-// reference: no method but the static baseline drops a fragment, every pixel whose list the GPU
-// and the reference agree on resolves it in the same order, colours agree to 2e-4 there.
+// The A-buffer on real data, against the CPU reference: the arcuate tracts of a pyAFQ example
+// (TRX, 508 streamlines, as translucent tubes) inside their b0 volume
+// (scenes/dwi-tracts-hybrid.json), and a CTA with the surfaces of two of its masks
+// (scenes/cta-aorta-masks-hybrid.json). No method but the static baseline (and ppAO alone,
+// beyond 256) drops a fragment.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,25 +20,20 @@ namespace {
 
 class ABufferDataTest : public GpuTest {};
 
-TEST_F(ABufferDataTest, TractsThroughTheB0Volume) {
-  EASEL_REQUIRE_DATA(trx, "dwi-tracts-afq-niivue/sub-01_ses-01_dwi_space-RASMM_model-probCSD_"
-                          "algo-AFQ_tractography.trx");
-  Scene scene = loadScene(sourceRoot() / "scenes/dwi-tracts-hybrid.json", presetNames());
-  scene.volumes[0].file = (trx.parent_path() / "sub-01_ses-01_dwi_desc-b0_dwi.nii.gz").string();
-  scene.meshes[0].file = trx.string();
-  scene.render.width = scene.render.height = 96;
-  HybridFrame frame = prepareHybridFrame(scene);
+// Every method against the reference on this frame. Pixels whose lists differ from the
+// reference's (a pixel centre within float rounding of an edge: common with thin tubes, at most
+// 3%) or hold a neighbouring facet instead (same count, other primitive: at most 1%) are left
+// out of the colour comparison; elsewhere colours agree to 2e-3.
+void compareMethods(const HybridJob& job) {
   HybridReferenceStats ref;
-  const Image want = renderHybridReference(frame.job, &ref, 2);
+  const Image want = renderHybridReference(job, &ref, 2);
   HybridReferenceOptions keep64;
   keep64.keepNearest = 64;
   HybridReferenceStats ref64;
-  renderHybridReference(frame.job, &ref64, 2, keep64);
+  renderHybridReference(job, &ref64, 2, keep64);
   std::uint32_t deepest = 0;
   for (std::uint32_t c : ref.depthComplexity.count) deepest = std::max(deepest, c);
-  EXPECT_GT(deepest, 64u) << "the scene should be deep enough to make the static array drop";
-  RecordProperty("deepest_pixel", int(deepest));
-
+  ::testing::Test::RecordProperty("deepest_pixel", int(deepest));
   ABufferRenderer renderer;
   for (ABufferMethod m : {ABufferMethod::Static, ABufferMethod::PpAO, ABufferMethod::PpDP,
                           ABufferMethod::PpAOPpDP}) {
@@ -45,10 +41,10 @@ TEST_F(ABufferDataTest, TractsThroughTheB0Volume) {
     ABufferOptions o;
     o.method = m;
     ABufferStats st;
-    const Image got = renderer.render(frame.job, o, &st);
+    const Image got = renderer.render(job, o, &st);
     const HybridReferenceStats& r = m == ABufferMethod::Static ? ref64 : ref;
     if (m == ABufferMethod::Static)
-      EXPECT_GT(st.dropped, 0u);
+      EXPECT_EQ(st.dropped > 0, deepest > 64);
     else if (m != ABufferMethod::PpAO || deepest <= 256)
       EXPECT_EQ(st.dropped, 0u);
     std::size_t listsDiffer = 0, orderDiffers = 0;
@@ -59,22 +55,46 @@ TEST_F(ABufferDataTest, TractsThroughTheB0Volume) {
         continue;
       }
       if (st.pixelStats[p].y != r.orderHash[p]) {
-        ++orderDiffers;  // as many fragments, but a neighbouring triangle of the same tube
+        ++orderDiffers;
         continue;
       }
       for (int k = 0; k < 3; ++k)
         colour = std::max(colour, std::abs(double(got.rgba[p][k]) - double(want.rgba[p][k])));
     }
-    // Thin tubes: a pixel centre within float rounding of a triangle edge is common enough
-    // that up to 3% of the lists may differ by a fragment, and 1% may hold a neighbouring
-    // triangle of the same tube instead (same count, other primitive, other facet shading);
-    // those pixels are left out of the colour comparison.
     EXPECT_LE(listsDiffer, st.depthComplexity.size() * 3 / 100);
     EXPECT_LE(orderDiffers, st.depthComplexity.size() / 100);
-    RecordProperty(std::string(abufferMethodName(m)) + "_lists_differ", int(listsDiffer));
-    RecordProperty(std::string(abufferMethodName(m)) + "_order_differs", int(orderDiffers));
+    ::testing::Test::RecordProperty(std::string(abufferMethodName(m)) + "_lists_differ",
+                                    int(listsDiffer));
+    ::testing::Test::RecordProperty(std::string(abufferMethodName(m)) + "_order_differs",
+                                    int(orderDiffers));
     if (m != ABufferMethod::Static) EXPECT_LE(colour, 2e-3);
   }
+}
+
+TEST_F(ABufferDataTest, TractsThroughTheB0Volume) {
+  EASEL_REQUIRE_DATA(trx, "dwi-tracts-afq-niivue/sub-01_ses-01_dwi_space-RASMM_model-probCSD_"
+                          "algo-AFQ_tractography.trx");
+  Scene scene = loadScene(sourceRoot() / "scenes/dwi-tracts-hybrid.json", presetNames());
+  scene.volumes[0].file = (trx.parent_path() / "sub-01_ses-01_dwi_desc-b0_dwi.nii.gz").string();
+  scene.meshes[0].file = trx.string();
+  scene.render.width = scene.render.height = 96;
+  const HybridFrame frame = prepareHybridFrame(scene);
+  compareMethods(frame.job);
+}
+
+// A CT and its masks make a hybrid scene: the surfaces of two TotalSegmentator masks
+// (discrete flying edges, smoothed) inside the CTA crop.
+TEST_F(ABufferDataTest, ACtAndTheSurfacesOfItsMasks) {
+  EASEL_REQUIRE_DATA(dir, "cta-aorta-chest-totalseg/aorta_crop");
+  Scene scene = loadScene(sourceRoot() / "scenes/cta-aorta-masks-hybrid.json", presetNames());
+  scene.volumes[0].file = (dir / "ct_cropped.nii.gz").string();
+  scene.meshes[0].file = (dir / "aorta.nii.gz").string();
+  scene.meshes[1].file = (dir / "vertebrae_T12.nii.gz").string();
+  scene.render.width = scene.render.height = 64;
+  const HybridFrame frame = prepareHybridFrame(scene);
+  ASSERT_EQ(frame.job.meshes.size(), 2u);
+  for (const TranslucentMesh& m : frame.job.meshes) EXPECT_GT(m.mesh->triangles.size(), 1000u);
+  compareMethods(frame.job);
 }
 
 }  // namespace
