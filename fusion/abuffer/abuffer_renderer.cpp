@@ -39,13 +39,7 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
   if (s.width > 65536 || s.height > 65536)
     throw Error("the A-buffer packs pixel coordinates in 16 bits");
   const int n = int(job.fused.volumes.size());
-  GLint units = 0;
-  glGetIntegerv(GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS, &units);
-  if (n + 1 > units)
-    throw LimitError("the hybrid frame needs " + std::to_string(n + 1) +
-                     " texture units (one per volume, the TF tables); this GPU has "
-                     "GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS = " +
-                     std::to_string(units));
+  requireComputeTextureUnits(n + 1, "hybrid frame", "one per volume, the TF tables");
   if (!pool_ || poolCapBytes_ != options.maxPoolBytes) {
     pool_ = std::make_unique<FragmentPool>(options.maxPoolBytes);
     poolCapBytes_ = options.maxPoolBytes;

@@ -81,13 +81,8 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
     throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                 " is outside 1..16384");
   const int n = int(job.volumes.size());
-  GLint units = 0;
-  glGetIntegerv(GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS, &units);
-  if (n + 3 > units)
-    throw LimitError("the fused frame needs " + std::to_string(n + 3) +
-                     " texture units (one per volume, the TF tables, two for meshes); this GPU "
-                     "has GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS = " +
-                     std::to_string(units));
+  requireComputeTextureUnits(n + 3, "fused frame",
+                             "one per volume, the TF tables, two for meshes");
 
   volumes_.sync(job.volumes);  // volumes not in this job are let go (GPU budget)
 

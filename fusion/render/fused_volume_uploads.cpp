@@ -9,6 +9,15 @@
 
 namespace easel {
 
+void requireComputeTextureUnits(int needed, const std::string& frame, const std::string& uses) {
+  GLint units = 0;
+  glGetIntegerv(GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS, &units);
+  if (needed > units)
+    throw LimitError("the " + frame + " needs " + std::to_string(needed) + " texture units (" +
+                     uses + "); this GPU has GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS = " +
+                     std::to_string(units));
+}
+
 FusedVolumeUploads::Entry& FusedVolumeUploads::upload(const Volume& v) {
   auto& slot = entries_[&v];
   // The revision catches voxels edited in place (same buffer, same size).

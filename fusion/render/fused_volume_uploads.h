@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "fusion/bsp/oriented_box.h"
@@ -16,6 +17,10 @@
 #include "renderer/raycast/volume_texture.h"
 
 namespace easel {
+
+// Throws LimitError when a compute dispatch needs more texture units than the GPU has:
+// `frame` names the renderer's frame, `uses` what the units are for.
+void requireComputeTextureUnits(int needed, const std::string& frame, const std::string& uses);
 
 class FusedVolumeUploads {
  public:

@@ -23,20 +23,6 @@ inline Mesh quadY(double y, double x0 = -1000.3, double x1 = 1200.7, double z0 =
   return m;
 }
 
-// A constant volume of `value` in a 20 mm cube at 1 mm centred on the origin (box [-10, 10]).
-inline Volume constantCube(double value = 100.0) {
-  Volume v({20, 20, 20}, VoxelType::F32);
-  for (int k = 0; k < 20; ++k)
-    for (int j = 0; j < 20; ++j)
-      for (int i = 0; i < 20; ++i) v.setStored(i, j, k, value);
-  v.setGeometry({1.0, 1.0, 1.0}, {-9.5, -9.5, -9.5}, glm::dmat3(1.0));
-  return v;
-}
-
-inline TransferFunction flatTf(glm::dvec3 colour, double opacity) {
-  return TransferFunction({{0.0, {colour, opacity}}, {200.0, {colour, opacity}}});
-}
-
 // A hybrid scene owning its meshes and volumes.
 struct HybridScene {
   FusedScene volumes;

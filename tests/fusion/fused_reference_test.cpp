@@ -26,19 +26,8 @@ using test::FusedScene;
 // TF tables hold float entries (what the GPU samples): corrected opacities carry float rounding.
 constexpr double kTableRounding = 1e-7;
 
-// A constant volume of value 100 in a 20 mm cube at 1 mm centred on the origin.
-Volume constantCube(double value = 100.0) {
-  Volume v({20, 20, 20}, VoxelType::F32);
-  for (int k = 0; k < 20; ++k)
-    for (int j = 0; j < 20; ++j)
-      for (int i = 0; i < 20; ++i) v.setStored(i, j, k, value);
-  v.setGeometry({1.0, 1.0, 1.0}, {-9.5, -9.5, -9.5}, glm::dmat3(1.0));
-  return v;
-}
-
-TransferFunction flat(glm::dvec3 colour, double opacity) {
-  return TransferFunction({{0.0, {colour, opacity}}, {200.0, {colour, opacity}}});
-}
+using test::constantCube;
+using test::flatTf;
 
 FusedJob axisJob(FusedScene& s) {
   s.job.settings.width = s.job.settings.height = 8;
@@ -60,8 +49,8 @@ int samplesThroughCube() {
 
 TEST(FusedReference, TwoCoincidentVolumesCombineAsStackedAbsorbers) {
   FusedScene s;
-  s.add(constantCube(), glm::dmat4(1.0), flat({1.0, 0.0, 0.0}, 0.02));
-  s.add(constantCube(), glm::dmat4(1.0), flat({0.0, 0.0, 1.0}, 0.06));
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({1.0, 0.0, 0.0}, 0.02));
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({0.0, 0.0, 1.0}, 0.06));
   FusedJob job = axisJob(s);
   const Ray ray{{0.0, -100.0, 0.0}, {0.0, 1.0, 0.0}};
   const RayResult r = traceFusedReferenceRay(job, ray);
@@ -77,8 +66,8 @@ TEST(FusedReference, TwoCoincidentVolumesCombineAsStackedAbsorbers) {
 
 TEST(FusedReference, WeightScalesTheSampleOpacityAndZeroHidesTheVolume) {
   FusedScene s;
-  s.add(constantCube(), glm::dmat4(1.0), flat({1.0, 0.0, 0.0}, 0.05)).weight = 0.5;
-  s.add(constantCube(), glm::dmat4(1.0), flat({0.0, 1.0, 0.0}, 0.5)).weight = 0.0;
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({1.0, 0.0, 0.0}, 0.05)).weight = 0.5;
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({0.0, 1.0, 0.0}, 0.5)).weight = 0.0;
   FusedJob job = axisJob(s);
   const RayResult r = traceFusedReferenceRay(job, {{0.0, -100.0, 0.0}, {0.0, 1.0, 0.0}});
   const double a = 0.5 * (1.0 - std::pow(1.0 - 0.05, 0.5));
@@ -117,8 +106,8 @@ TEST(FusedReference, NonFiniteVoxelsDropOnlyTheirVolumeFromTheSample) {
   for (int k = 0; k < 20; ++k)
     for (int j = 0; j < 20; ++j)
       for (int i = 0; i < 20; ++i) broken.setStored(i, j, k, std::nan(""));
-  s.add(constantCube(), glm::dmat4(1.0), flat({1.0, 0.0, 0.0}, 0.05));
-  s.add(std::move(broken), glm::dmat4(1.0), flat({0.0, 1.0, 0.0}, 0.5));
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({1.0, 0.0, 0.0}, 0.05));
+  s.add(std::move(broken), glm::dmat4(1.0), flatTf({0.0, 1.0, 0.0}, 0.5));
   FusedJob job = axisJob(s);
   const RayResult r = traceFusedReferenceRay(job, {{0.0, -100.0, 0.0}, {0.0, 1.0, 0.0}});
   const double a = 1.0 - std::pow(1.0 - 0.05, 0.5);
@@ -128,8 +117,8 @@ TEST(FusedReference, NonFiniteVoxelsDropOnlyTheirVolumeFromTheSample) {
 
 TEST(FusedReference, TinyOpacitiesKeepTheirPrecision) {
   FusedScene s;
-  s.add(constantCube(), glm::dmat4(1.0), flat({1.0, 1.0, 1.0}, 1e-12));
-  s.add(constantCube(), glm::dmat4(1.0), flat({1.0, 1.0, 1.0}, 1e-12));
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({1.0, 1.0, 1.0}, 1e-12));
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({1.0, 1.0, 1.0}, 1e-12));
   FusedJob job = axisJob(s);
   job.settings.opacityCorrection = OpacityCorrection::PerSample;
   const RayResult r = traceFusedReferenceRay(job, {{0.0, -100.0, 0.0}, {0.0, 1.0, 0.0}});
@@ -140,7 +129,7 @@ TEST(FusedReference, TinyOpacitiesKeepTheirPrecision) {
 
 TEST(FusedReference, OpaqueMeshEndsTheRayAndShowsBehindTheVolume) {
   FusedScene s;
-  s.add(constantCube(), glm::dmat4(1.0), flat({1.0, 0.0, 0.0}, 0.05));
+  s.add(constantCube(), glm::dmat4(1.0), flatTf({1.0, 0.0, 0.0}, 0.05));
   const Mesh wall = test::boxMesh({-30.0, 0.0, -30.0}, {30.0, 1.0, 30.0});
   s.job.meshes.push_back({&wall, {0.0, 1.0, 0.0}, "wall"});
   FusedJob job = axisJob(s);
@@ -223,7 +212,7 @@ TEST(VisibleBoxes, ShrinkToTheBricksTheTfCanShowAndVanishWhenNothingShows) {
     for (int j = 40; j < 50; ++j)
       for (int i = 5; i < 12; ++i) v.setStored(i, j, k, 500.0);
   const MinMaxGrid grid = computeMinMaxGrid(v, kExtentBlock);
-  const TfLut showBright = flat({1, 1, 1}, 0.0).bake(64);  // transparent everywhere
+  const TfLut showBright = flatTf({1, 1, 1}, 0.0).bake(64);  // transparent everywhere
   EXPECT_FALSE(visibleBox(v, grid, showBright, 1.0).has_value());
   const TfLut bright = TransferFunction({{300.0, {1, 1, 1, 0.0}}, {400.0, {1, 1, 1, 0.5}}}).bake(64);
   const auto box = visibleBox(v, grid, bright, 1.0);

@@ -28,6 +28,21 @@ inline TransferFunction tintedTf(glm::dvec3 colour, double opacity = 0.12) {
                            {260.0, {glm::min(colour + 0.3, glm::dvec3(1.0)), std::min(1.0, 4.0 * opacity)}}});
 }
 
+// A constant volume of `value` in a 20 mm cube at 1 mm centred on the origin (box [-10, 10]).
+inline Volume constantCube(double value = 100.0) {
+  Volume v({20, 20, 20}, VoxelType::F32);
+  for (int k = 0; k < 20; ++k)
+    for (int j = 0; j < 20; ++j)
+      for (int i = 0; i < 20; ++i) v.setStored(i, j, k, value);
+  v.setGeometry({1.0, 1.0, 1.0}, {-9.5, -9.5, -9.5}, glm::dmat3(1.0));
+  return v;
+}
+
+// One colour and opacity for every value in [0, 200].
+inline TransferFunction flatTf(glm::dvec3 colour, double opacity) {
+  return TransferFunction({{0.0, {colour, opacity}}, {200.0, {colour, opacity}}});
+}
+
 struct FusedScene {
   std::vector<std::unique_ptr<Volume>> volumes;
   std::vector<std::unique_ptr<Mesh>> meshes;

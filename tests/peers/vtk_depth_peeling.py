@@ -53,7 +53,6 @@ file and what is wrong); 3 when VTK reports an error or cannot render.
 """
 
 import argparse
-import json
 import os
 import statistics
 import sys
@@ -295,12 +294,7 @@ def run(args):
         "mapping": scene.part.mapping() if scene.part else None,
         "vtk_warnings": errors.warnings(),
     }
-    try:
-        with open(args.out_json, "w", encoding="utf-8") as f:
-            json.dump(result, f, indent=1)
-            f.write("\n")
-    except OSError as e:
-        raise InputError(f"{args.out_json}: cannot write: {e}") from None
+    vtk_raycast.write_result(result, args.out_json)
     return result
 
 

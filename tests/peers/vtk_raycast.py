@@ -790,13 +790,18 @@ def run(args):
         "mapping": mapping_of(scene),
         "vtk_warnings": errors.warnings(),
     }
+    write_result(result, args.out_json)
+    return result
+
+
+def write_result(result, path):
+    """The peer's result JSON (read back by the C++ benchmark), or an InputError naming it."""
     try:
-        with open(args.out_json, "w", encoding="utf-8") as f:
+        with open(path, "w", encoding="utf-8") as f:
             json.dump(result, f, indent=1)
             f.write("\n")
     except OSError as e:
-        raise InputError(f"{args.out_json}: cannot write: {e}") from None
-    return result
+        raise InputError(f"{path}: cannot write: {e}") from None
 
 
 def parse_args(argv):
