@@ -5,6 +5,7 @@
 #include "data/json/json_document.h"
 #include "data/json/json_fields.h"
 #include "data/standard_views.h"
+#include "tf/widget.h"
 
 namespace easel {
 
@@ -79,8 +80,7 @@ class ScriptReader : private JsonFields {
       checkKeys(j, p, {"type", "file"});
       e.type = type == "screenshot" ? ScriptEvent::Type::Screenshot
                                     : ScriptEvent::Type::WindowScreenshot;
-      const std::filesystem::path f = string(required("file"), at(p, "file"));
-      e.text = (f.is_absolute() || dir_.empty() ? f : dir_ / f).lexically_normal().string();
+      e.text = resolved(string(required("file"), at(p, "file")));
     } else if (type == "open") {
       checkKeys(j, p, {"type", "file"});
       e.type = ScriptEvent::Type::Open;
@@ -88,12 +88,65 @@ class ScriptReader : private JsonFields {
       const std::filesystem::path f = e.text;
       if (e.text.rfind("phantom:", 0) != 0 && !f.is_absolute() && !dir_.empty())
         e.text = (dir_ / f).lexically_normal().string();
+    } else if (type == "tf_add") {
+      checkKeys(j, p, {"type", "shape", "value", "opacity"});
+      e.type = ScriptEvent::Type::TfAdd;
+      e.text = string(required("shape"), at(p, "shape"));
+      WidgetShape shape;
+      if (!shapeFromName(e.text, &shape) || isShape2D(shape) || shape == WidgetShape::Points)
+        fail(at(p, "shape"),
+             "unknown shape '" + e.text + "' (known: trapezoid, gaussian, ramp, box)");
+      e.value = number(required("value"), at(p, "value"), {-1e7, 1e7});
+      e.to.y = 0.5;
+      if (const Json* o = member(j, "opacity")) e.to.y = number(*o, at(p, "opacity"), {0.0, 1.0});
+    } else if (type == "tf_drag") {
+      checkKeys(j, p, {"type", "widget", "by", "handle", "steps"});
+      e.type = ScriptEvent::Type::TfDrag;
+      e.widget = int(integer(required("widget"), at(p, "widget"), 0, 100000));
+      const auto by = numbers(required("by"), at(p, "by"), 2, {-1e7, 1e7});
+      e.to = {by[0], by[1]};
+      e.steps = 4;
+      if (const Json* s = member(j, "steps")) e.steps = int(integer(*s, at(p, "steps"), 1, 1000));
+      if (const Json* h = member(j, "handle")) {
+        e.handle = string(*h, at(p, "handle"));
+        if (e.handle != "body" && e.handle != "left" && e.handle != "right")
+          fail(at(p, "handle"), "unknown handle '" + e.handle + "' (known: body, left, right)");
+        if (e.handle != "body" && e.to.y != 0.0)
+          fail(at(p, "by"), "an edge is dragged in value only: 'by' needs an opacity of 0");
+      }
+    } else if (type == "tf") {
+      checkKeys(j, p, {"type", "command", "file"});
+      e.type = ScriptEvent::Type::Tf;
+      e.text = string(required("command"), at(p, "command"));
+      if (e.text != "undo" && e.text != "redo" && e.text != "save" && e.text != "load")
+        fail(at(p, "command"),
+             "unknown tf command '" + e.text + "' (known: undo, redo, save, load)");
+      const bool needsFile = e.text == "save" || e.text == "load";
+      if (needsFile)
+        e.file = resolved(string(required("file"), at(p, "file")));
+      else if (member(j, "file"))
+        fail(at(p, "file"), "'" + e.text + "' takes no 'file'");
+    } else if (type == "answer") {
+      checkKeys(j, p, {"type", "button", "file"});
+      e.type = ScriptEvent::Type::Answer;
+      e.text = string(required("button"), at(p, "button"));
+      if (e.text != "save" && e.text != "discard" && e.text != "cancel")
+        fail(at(p, "button"), "unknown button '" + e.text + "' (known: save, discard, cancel)");
+      if (const Json* f = member(j, "file")) {
+        if (e.text != "save") fail(at(p, "file"), "only 'save' takes a 'file'");
+        e.file = resolved(string(*f, at(p, "file")));
+      }
     } else {
       fail(at(p, "type"), "unknown event type '" + type +
                               "' (known: drag, scroll, key, view, target_ms, idle, wait, "
-                              "screenshot, window_screenshot, open)");
+                              "screenshot, window_screenshot, open, tf_add, tf_drag, tf, "
+                              "answer)");
     }
     return e;
+  }
+
+  std::string resolved(const std::filesystem::path& f) const {
+    return (f.is_absolute() || dir_.empty() ? f : dir_ / f).lexically_normal().string();
   }
 
   std::filesystem::path dir_;

@@ -60,7 +60,7 @@ void drawOrientationAxes(const Camera& camera) {
 
 PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
                                const PanelFiles& files, const Camera& camera,
-                               ABufferControls* abuffer) {
+                               ABufferControls* abuffer, TfEditorControls* tf) {
   PanelActions a;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -190,6 +190,12 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     a.active |= ImGui::IsItemActive();
   }
   if (abuffer && drawABufferSection(*abuffer)) a.changed = true;
+  if (tf) {
+    const TfEditorSectionResult r = drawTfEditorSection(*tf, tfState_);
+    a.active |= r.active;
+    a.tfError = r.error;
+  }
+  a.answer = drawUnsavedPrompt(files.unsavedPrompt, tfState_, &a.answerFile);
   ImGui::End();
   drawOrientationAxes(camera);
   ImGui::Render();

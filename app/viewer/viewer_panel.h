@@ -9,6 +9,7 @@
 
 #include "app/viewer/abuffer_panel.h"
 #include "app/viewer/progressive_quality.h"
+#include "app/viewer/tf_editor_panel.h"
 #include "data/standard_views.h"
 #include "renderer/render_job.h"
 
@@ -23,6 +24,8 @@ struct PanelFiles {
   std::string stage, loadingInput;
   const std::vector<std::string>* recent = nullptr;
   std::string error;  // shown in a dialog until dismissed
+  // Non-empty ("opening X", "closing the window"): the unsaved transfer-function changes prompt.
+  std::string unsavedPrompt;
 };
 
 struct PanelActions {
@@ -34,8 +37,11 @@ struct PanelActions {
   std::optional<std::string> saveScene;  // File > Save scene: the session
   std::optional<StandardView> view;
   bool reset = false;
-  bool changed = false;  // a control changed the job: redraw
-  bool active = false;   // a control is being dragged: draw coarse
+  bool changed = false;               // a control changed the job: redraw
+  bool active = false;                // a control is being dragged: draw coarse
+  std::optional<std::string> answer;  // the unsaved-changes prompt: save, discard or cancel
+  std::string answerFile;             // save: where
+  std::string tfError;                // a TF file that could not be saved or loaded
 };
 
 class ViewerPanel {
@@ -48,10 +54,10 @@ class ViewerPanel {
   // Builds and draws the panel over the current framebuffer. `job` may be null (fused scenes:
   // no per-volume controls yet).
   // `camera` orients the patient axes drawn in the window's lower left corner. `abuffer` (hybrid
-  // scenes) shows the A-buffer section.
+  // scenes) shows the A-buffer section; `tf` the transfer-function editor's.
   PanelActions draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
                     const PanelFiles& files, const Camera& camera,
-                    ABufferControls* abuffer = nullptr);
+                    ABufferControls* abuffer = nullptr, TfEditorControls* tf = nullptr);
   // Whether ImGui wants the mouse (the pointer is over the panel): the camera ignores it then.
   bool wantsMouse() const;
 
@@ -59,6 +65,7 @@ class ViewerPanel {
   std::string openPath_;  // the Open dialog's text
   std::string shotPath_ = "easel-screenshot.png", scenePath_ = "easel-session.json";
   int shotSize_[2] = {1024, 1024};
+  TfEditorPanelState tfState_;
 };
 
 }  // namespace easel

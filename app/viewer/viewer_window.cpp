@@ -12,6 +12,7 @@
 #include "app/viewer/interaction.h"
 #include "app/viewer/progressive_quality.h"
 #include "app/viewer/recent_files.h"
+#include "app/viewer/tf_editor.h"
 #include "app/viewer/viewer_panel.h"
 #include "data/error.h"
 #include "data/image.h"
@@ -20,23 +21,50 @@
 #include "fusion/render/fused_raycaster.h"
 #include "renderer/gl/context.h"
 #include "renderer/raycast/gpu_raycaster.h"
+#include "tf/tf_file.h"
 
 namespace easel {
 
 namespace {
 
-// Replays a script one event per frame (a drag one step per frame), so each event is drawn as
-// a user's input would be.
+const char kNoEditor[] =
+    "the transfer-function editor edits 1D functions of single-volume scenes (without vessel "
+    "shifts); this scene has none to edit";
+
+// Replays a script one event per frame (a drag one step per frame, a widget drag too), so each
+// event is drawn as a user's input would be.
 class ScriptPlayer {
  public:
   explicit ScriptPlayer(std::vector<ScriptEvent> events) : events_(std::move(events)) {}
   bool done() const { return next_ >= events_.size(); }
   // Applies the next step; returns the events the loop handles itself (idle, screenshot, key,
-  // open), or null.
-  const ScriptEvent* step(ViewerInteraction& ui, ProgressiveQuality& quality) {
+  // open, the editor's other events, answer), or null. `editor` is null where the scene has
+  // none.
+  const ScriptEvent* step(ViewerInteraction& ui, ProgressiveQuality& quality, TfEditor* editor) {
     if (done()) return nullptr;
     const ScriptEvent& e = events_[next_];
     switch (e.type) {
+      case ScriptEvent::Type::TfDrag: {
+        if (!editor) {
+          std::fprintf(stderr, "easel: error: %s: tf_drag: %s\n", e.where.c_str(), kNoEditor);
+          break;
+        }
+        try {
+          if (dragStep_ == 0) editor->beginDrag();
+          ++dragStep_;
+          if (e.handle == "body")
+            editor->move(e.widget, e.to.x / e.steps, e.to.y / e.steps);
+          else
+            editor->resize(e.widget, e.handle == "left" ? TfHandle::LeftEdge : TfHandle::RightEdge,
+                           e.to.x / e.steps);
+          if (dragStep_ < e.steps) return nullptr;
+        } catch (const Error& err) {
+          std::fprintf(stderr, "easel: error: %s: tf_drag: %s\n", e.where.c_str(), err.what());
+        }
+        editor->endDrag();
+        dragStep_ = 0;
+        break;
+      }
       case ScriptEvent::Type::Drag: {
         if (dragStep_ == 0) ui.press(e.from.x, e.from.y);
         ++dragStep_;
@@ -83,6 +111,11 @@ struct Shown {
   ABufferOptions abufferOptions;
   ABufferStats abufferStats;
   RenderSettings full;  // the scene's quality; the job's settings hold the current rung's
+  // The transfer-function editor of a single-volume scene with a 1D function (null otherwise,
+  // with the reason), and the editor revision the job's table was baked from.
+  std::unique_ptr<TfEditor> editor;
+  std::string noEditor = kNoEditor;
+  std::uint64_t bakedRevision = 0;
   RenderSettings& settings() {
     if (scene.hybrid) return scene.hybrid->job.fused.settings;
     return scene.fused ? scene.fused->job.settings : scene.single->job.settings;
@@ -130,7 +163,37 @@ Shown show(ViewerScene scene, int width, int height) {
   s.full = s.settings();
   s.full.width = width;
   s.full.height = height;
+  if (Frame* f = s.scene.single.get();
+      f && !f->transferFunction.is2D() && !f->job.vesselShift.field) {
+    const ValueRange r = f->volume->valueRange();
+    s.editor = std::make_unique<TfEditor>(f->transferFunction, glm::dvec2(r.min, r.max));
+  }
   return s;
+}
+
+// Rebakes the frame's table when the editor's function changed; true then. An edit the frame
+// cannot draw (its spatial conditions name a label no widget has any more) is undone and
+// reported (easel::Error).
+bool applyEditor(Shown& shown) {
+  if (!shown.editor || shown.editor->revision() == shown.bakedRevision) return false;
+  Frame& f = *shown.scene.single;
+  auto apply = [&] {
+    f.transferFunction = shown.editor->tf();
+    setTransferFunction(f.job, f.transferFunction);
+    updateConditions(f);
+    f.job.checkSupported();
+    shown.bakedRevision = shown.editor->revision();
+  };
+  try {
+    apply();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    shown.editor->endDrag();
+    shown.editor->undo();
+    apply();
+    throw Error("the transfer-function edit was undone: " + what);
+  }
+  return true;
 }
 
 // The session as a scene `easel render` reproduces: the scene with the window's camera, full
@@ -143,6 +206,13 @@ void saveSession(const Shown& shown, const Camera& camera, const std::string& pa
     VolumeEntry& entry = session.volumes.at(std::size_t(f->entry));
     if (entry.atlas.enabled) entry.atlas.deEmphasis = f->job.roi.deEmphasis;
     if (entry.vesselShift.enabled) entry.vesselShift.strength = f->job.vesselShift.strength;
+    // An edited function goes into the scene itself (a saved TF file may change later).
+    if (shown.editor && shown.editor->revision() != 0) {
+      const bool sceneTf = session.transferFunctions.count(entry.transferFunction) > 0;
+      const std::string name = sceneTf ? entry.transferFunction : std::string("edited");
+      session.transferFunctions[name] = inlineSpec(shown.editor->tf());
+      entry.transferFunction = name;
+    }
   }
   saveScene(session, path);
 }
@@ -271,11 +341,121 @@ void runViewer(const ViewerConfig& config) {
     }
     writeImage(image, path);
   };
-  auto open = [&](const std::string& input) {
+  auto startOpen = [&](const std::string& input) {
     if (loader.start(input)) waitLoad = true;
   };
+  // What the unsaved-changes prompt holds back until it is answered: opening `input`, or
+  // closing the window. Nothing is discarded without an answer.
+  struct Pending {
+    bool active = false, close = false;
+    std::string input;
+  } pending;
+  bool closeConfirmed = false;
+  // Without a panel only a script still running can answer: otherwise nobody could.
+  auto unsaved = [&] {
+    if (!shown.editor || !shown.editor->dirty()) return false;
+    if (panel || !player.done()) return true;
+    std::fprintf(stderr,
+                 "easel: unsaved transfer-function changes: discarded (no panel to ask in)\n");
+    return false;
+  };
+  auto open = [&](const std::string& input) {
+    if (!waitLoad && !loader.busy() && unsaved()) {
+      if (pending.active) return;  // one question at a time
+      pending = {true, false, input};
+      std::fprintf(stderr, "easel: unsaved transfer-function changes: asking before opening %s\n",
+                   input.c_str());
+      return;
+    }
+    startOpen(input);
+  };
+  auto answer = [&](const std::string& button, std::string file) {
+    if (!pending.active) {
+      std::fprintf(stderr, "easel: warning: '%s' answers no question (nothing is unsaved)\n",
+                   button.c_str());
+      return;
+    }
+    const Pending p = pending;
+    pending = {};
+    const std::string what = p.close ? "closing the window" : "opening " + p.input;
+    if (button == "cancel") {
+      std::fprintf(stderr, "easel: unsaved transfer-function changes: kept (%s cancelled)\n",
+                   what.c_str());
+      return;
+    }
+    if (button == "save") {
+      if (file.empty()) file = shown.editor->lastFile();
+      try {
+        if (file.empty()) throw Error("no file to save the transfer function to");
+        shown.editor->save(file);
+        std::fprintf(stderr, "easel: unsaved transfer-function changes: saved to %s\n",
+                     file.c_str());
+      } catch (const Error& e) {
+        files.error = std::string("Could not save the transfer function: ") + e.what();
+        std::fprintf(stderr,
+                     "easel: error: could not save the transfer function: %s (nothing is "
+                     "discarded; %s cancelled)\n",
+                     e.what(), what.c_str());
+        return;
+      }
+    } else {
+      std::fprintf(stderr, "easel: unsaved transfer-function changes: discarded\n");
+    }
+    if (p.close)
+      closeConfirmed = quit = true;
+    else
+      startOpen(p.input);
+  };
+  // The editor's script events other than drags (tf_add, tf, answer).
+  auto editorEvent = [&](const ScriptEvent& e) {
+    if (e.type == ScriptEvent::Type::Answer) return answer(e.text, e.file);
+    if (!shown.editor) {
+      std::fprintf(stderr, "easel: error: %s: %s\n", e.where.c_str(), kNoEditor);
+      return;
+    }
+    TfEditor& ed = *shown.editor;
+    try {
+      if (e.type == ScriptEvent::Type::TfAdd) {
+        WidgetShape shape = WidgetShape::Gaussian;
+        shapeFromName(e.text, &shape);
+        ed.addWidget(shape, e.value, e.to.y);
+      } else if (e.text == "undo") {
+        ed.undo();
+      } else if (e.text == "redo") {
+        ed.redo();
+      } else if (e.text == "save") {
+        ed.save(e.file);
+        std::fprintf(stderr, "easel: transfer function saved to %s\n", e.file.c_str());
+      } else if (e.text == "load") {
+        ed.load(e.file);
+      }
+    } catch (const Error& err) {
+      files.error = err.what();
+      std::fprintf(stderr, "easel: error: %s: %s\n", e.where.c_str(), err.what());
+    }
+  };
+  auto rebake = [&] {
+    try {
+      if (applyEditor(shown)) {
+        redraw = true;
+        if (shown.editor->dragging()) quality.interacting(lastMs);
+      }
+    } catch (const Error& e) {
+      files.error = e.what();
+      std::fprintf(stderr, "easel: error: %s\n", e.what());
+    }
+  };
 
-  while (!glfwWindowShouldClose(win) && !quit) {
+  while (true) {
+    if (glfwWindowShouldClose(win) || quit) {
+      if (closeConfirmed || !unsaved()) break;
+      glfwSetWindowShouldClose(win, 0);  // ask first
+      quit = false;
+      if (!pending.active) {
+        pending = {true, true, ""};
+        std::fprintf(stderr, "easel: unsaved transfer-function changes: asking before closing\n");
+      }
+    }
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
     if (fw > 0 && fh > 0 && (fw != shown.full.width || fh != shown.full.height)) {
@@ -310,11 +490,14 @@ void runViewer(const ViewerConfig& config) {
     // has finished.
     if (wantIdle && quality.full() && !redraw) wantIdle = false;
     const bool holding = (wantIdle && !quality.full()) || waitLoad || loader.busy();
-    if (const ScriptEvent* e = holding ? nullptr : player.step(*ui, quality)) {
+    if (const ScriptEvent* e = holding ? nullptr : player.step(*ui, quality, shown.editor.get())) {
       if (e->type == ScriptEvent::Type::Idle) wantIdle = true;
       if (e->type == ScriptEvent::Type::Screenshot) saveScreenshot(e->text);
       if (e->type == ScriptEvent::Type::Open) open(e->text);
       if (e->type == ScriptEvent::Type::WindowScreenshot) windowShot = e->text;
+      if (e->type == ScriptEvent::Type::TfAdd || e->type == ScriptEvent::Type::Tf ||
+          e->type == ScriptEvent::Type::Answer)
+        editorEvent(*e);
       if (e->type == ScriptEvent::Type::Key) {
         if (e->text == "r")
           ui->reset();
@@ -322,6 +505,7 @@ void runViewer(const ViewerConfig& config) {
           quit = true;
       }
     }
+    rebake();
     const bool interacting = ui->takeChanged() || ui->dragging();
     if (redraw || interacting) {
       if (interacting && frameNumber > 0) quality.interacting(lastMs);
@@ -341,10 +525,21 @@ void runViewer(const ViewerConfig& config) {
       files.fraction = loader.fraction();
       files.stage = loader.stage();
       files.loadingInput = loader.input();
+      files.unsavedPrompt = !pending.active ? ""
+                            : pending.close ? "closing the window"
+                                            : "opening " + pending.input;
       ABufferControls abuffer{&shown.abufferOptions, &shown.abufferStats};
+      TfEditorControls tf{shown.editor.get(),
+                          shown.scene.single ? shown.scene.single->volume.get() : nullptr,
+                          shown.noEditor};
       const PanelActions a =
           panel->draw(lastMs, quality, shown.scene.single ? &shown.scene.single->job : nullptr,
-                      files, ui->camera(), shown.scene.hybrid ? &abuffer : nullptr);
+                      files, ui->camera(), shown.scene.hybrid ? &abuffer : nullptr, &tf);
+      if (!a.tfError.empty()) {
+        files.error = a.tfError;
+        std::fprintf(stderr, "easel: error: %s\n", a.tfError.c_str());
+      }
+      if (a.answer) answer(*a.answer, a.answerFile);
       try {
         if (a.saveScreenshot) {
           // The headless path at the chosen size: the same job, full quality.
@@ -371,6 +566,7 @@ void runViewer(const ViewerConfig& config) {
         quality.interacting(lastMs);
         redraw = true;
       }
+      rebake();
     }
     if (!windowShot.empty()) {
       writeImage(readWindow(fw, fh), windowShot);

@@ -27,6 +27,12 @@ ABufferMethod parseABufferMethod(const std::string& name) {
   throw Error("unknown A-buffer method '" + name + "'; use static, ppao, ppdp or ppao+ppdp");
 }
 
+std::vector<int> defaultBucketSizes() {
+  std::vector<int> sizes;
+  for (int s = 4; s <= 256; s *= 2) sizes.push_back(s);
+  return sizes;
+}
+
 void ABufferOptions::check() const {
   auto checkSize = [](int s, const char* what) {
     if (s < 1 || s > kMaxArraySize)

@@ -17,11 +17,15 @@ const char* abufferMethodName(ABufferMethod m);  // "static", "ppao", "ppdp", "p
 // Throws easel::Error listing the names for an unknown one.
 ABufferMethod parseABufferMethod(const std::string& name);
 
+// 4, 8, 16, 32, 64, 128, 256 (out of line: GCC 12 warns falsely, -Wdangling-pointer, about an
+// initializer list in a default member initializer).
+std::vector<int> defaultBucketSizes();
+
 struct ABufferOptions {
   ABufferMethod method = ABufferMethod::PpAOPpDP;
-  int staticArray = 64;                                      // Static
-  std::vector<int> bucketSizes{4, 8, 16, 32, 64, 128, 256};  // PpAO, ascending
-  int peelArray = 8;                                         // PpDP
+  int staticArray = 64;                                 // Static
+  std::vector<int> bucketSizes = defaultBucketSizes();  // PpAO, ascending: 4, 8, ..., 256
+  int peelArray = 8;                                    // PpDP
   int deepPeelArray = 0;  // PpAOPpDP's pixels deeper than the largest bucket; 0: that bucket's
                           // size (few passes: each pass costs a dispatch and a list scan)
   std::size_t initialPoolFragments = 0;  // 0: four per pixel; the pool grows to fit

@@ -43,10 +43,11 @@ void compareMethods(const HybridJob& job) {
     ABufferStats st;
     const Image got = renderer.render(job, o, &st);
     const HybridReferenceStats& r = m == ABufferMethod::Static ? ref64 : ref;
-    if (m == ABufferMethod::Static)
+    if (m == ABufferMethod::Static) {
       EXPECT_EQ(st.dropped > 0, deepest > 64);
-    else if (m != ABufferMethod::PpAO || deepest <= 256)
+    } else if (m != ABufferMethod::PpAO || deepest <= 256) {
       EXPECT_EQ(st.dropped, 0u);
+    }
     std::size_t listsDiffer = 0, orderDiffers = 0;
     double colour = 0.0;
     for (std::size_t p = 0; p < st.depthComplexity.size(); ++p) {
@@ -67,7 +68,9 @@ void compareMethods(const HybridJob& job) {
                                     int(listsDiffer));
     ::testing::Test::RecordProperty(std::string(abufferMethodName(m)) + "_order_differs",
                                     int(orderDiffers));
-    if (m != ABufferMethod::Static) EXPECT_LE(colour, 2e-3);
+    if (m != ABufferMethod::Static) {
+      EXPECT_LE(colour, 2e-3);
+    }
   }
 }
 

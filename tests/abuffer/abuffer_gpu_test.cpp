@@ -281,7 +281,9 @@ TEST_F(ABufferGpuTest, ThousandLayersAtSixtyFour) {
         shaded * (1.0 - keep) + glm::dvec3(s.job.fused.settings.background) * keep;
     for (const glm::vec4& px : img.rgba)
       for (int k = 0; k < 3; ++k) ASSERT_NEAR(px[k], want[k], 2e-5 * kept);
-    if (o.method != ABufferMethod::Static) EXPECT_EQ(st.maxPasses, 4u);
+    if (o.method != ABufferMethod::Static) {
+      EXPECT_EQ(st.maxPasses, 4u);
+    }
   }
 }
 
