@@ -39,15 +39,13 @@ bool drawABufferSection(ABufferControls& c) {
                       b.population, b.program.c_str());
   if (st.maxPasses > 1) ImGui::Text("deepest pixel: %u passes", st.maxPasses);
   // The DCH over complexity 0..max, log(1 + pixels) so that the deep tail stays visible.
-  std::uint32_t deepest = 0;
-  for (std::uint32_t d : st.depthComplexity) deepest = std::max(deepest, d);
-  if (deepest > 0) {
-    std::vector<float> bins(std::size_t(deepest) + 1, 0.0f);
-    for (std::uint32_t d : st.depthComplexity) bins[d] += 1.0f;
-    for (float& b : bins) b = std::log1p(b);
+  if (st.dch.size() > 1) {
+    const std::size_t deepest = st.dch.size() - 1;
+    std::vector<float> bins;
+    for (std::uint64_t pixels : st.dch) bins.push_back(float(std::log1p(double(pixels))));
     ImGui::PlotHistogram("##dch", bins.data(), int(bins.size()), 0, nullptr, 0.0f, FLT_MAX,
                          ImVec2(260.0f, 60.0f));
-    ImGui::Text("depth complexity 0..%u (log scale)", deepest);
+    ImGui::Text("depth complexity 0..%zu (log scale)", deepest);
   }
   return changed;
 }

@@ -111,10 +111,9 @@ struct Shown {
   ABufferOptions abufferOptions;
   ABufferStats abufferStats;
   RenderSettings full;  // the scene's quality; the job's settings hold the current rung's
-  // The transfer-function editor of a single-volume scene with a 1D function (null otherwise,
-  // with the reason), and the editor revision the job's table was baked from.
+  // The transfer-function editor of a single-volume scene with a 1D function (null otherwise:
+  // kNoEditor says why), and the editor revision the job's table was baked from.
   std::unique_ptr<TfEditor> editor;
-  std::string noEditor = kNoEditor;
   std::uint64_t bakedRevision = 0;
   RenderSettings& settings() {
     if (scene.hybrid) return scene.hybrid->job.fused.settings;
@@ -531,7 +530,7 @@ void runViewer(const ViewerConfig& config) {
       ABufferControls abuffer{&shown.abufferOptions, &shown.abufferStats};
       TfEditorControls tf{shown.editor.get(),
                           shown.scene.single ? shown.scene.single->volume.get() : nullptr,
-                          shown.noEditor};
+                          kNoEditor};
       const PanelActions a =
           panel->draw(lastMs, quality, shown.scene.single ? &shown.scene.single->job : nullptr,
                       files, ui->camera(), shown.scene.hybrid ? &abuffer : nullptr, &tf);

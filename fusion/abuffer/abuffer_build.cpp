@@ -10,47 +10,15 @@
 
 #include "data/error.h"
 #include "fusion/abuffer/fragment_pool.h"
+#include "fusion/render/flat_triangles.h"
 #include "fusion/render/mesh_pass.h"
+#include "fusion/render/visible_boxes.h"
 #include "renderer/shader/assembler.h"
 #include "renderer/shader/compile.h"
 
 namespace easel {
 
 namespace {
-
-// Position and face normal per vertex (shaders/fusion/mesh.vert.glsl's attributes).
-void bindLayout(const gl::VertexArray& vao, const gl::Buffer& vertices) {
-  glVertexArrayVertexBuffer(vao.id(), 0, vertices.id(), 0, 2 * sizeof(glm::vec3));
-  for (GLuint a = 0; a < 2; ++a) {
-    glEnableVertexArrayAttrib(vao.id(), a);
-    glVertexArrayAttribFormat(vao.id(), a, 3, GL_FLOAT, GL_FALSE, a * sizeof(glm::vec3));
-    glVertexArrayAttribBinding(vao.id(), a, 0);
-  }
-}
-
-void appendTriangle(std::vector<glm::vec3>& data, const glm::vec3& a, const glm::vec3& b,
-                    const glm::vec3& c) {
-  const glm::vec3 n = glm::cross(b - a, c - a);
-  for (const glm::vec3& p : {a, b, c}) {
-    data.push_back(p);
-    data.push_back(n);
-  }
-}
-
-// An index-space box of a volume in world space, corner i = bits (x, y, z).
-std::array<glm::dvec3, 8> boxCorners(const Volume& v, const glm::dvec3& lo, const glm::dvec3& hi) {
-  std::array<glm::dvec3, 8> c;
-  for (int i = 0; i < 8; ++i) {
-    const glm::dvec3 idx((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
-    c[std::size_t(i)] = glm::dvec3(v.voxelToWorld * glm::dvec4(idx, 1.0));
-  }
-  return c;
-}
-
-std::array<glm::dvec3, 8> boxCorners(const Volume& v) {
-  const auto& d = v.dims();
-  return boxCorners(v, glm::dvec3(-0.5), glm::dvec3(d[0] - 0.5, d[1] - 0.5, d[2] - 0.5));
-}
 
 void uniformMatrix(GLuint p, const char* name, const glm::mat4& m) {
   glProgramUniformMatrix4fv(p, glGetUniformLocation(p, name), 1, GL_FALSE, glm::value_ptr(m));
@@ -82,18 +50,15 @@ void ABufferBuild::uploadMeshes(const HybridJob& job) {
   std::vector<glm::vec3> data;
   draws_.clear();
   for (const TranslucentMesh& tm : job.meshes) {
-    const Mesh& m = *tm.mesh;
-    const int first = int(data.size() / 6);
-    for (const auto& t : m.triangles)
-      appendTriangle(data, m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]);
-    draws_.push_back({first * 3, int(data.size() / 6) * 3 - first * 3});
+    const int first = int(data.size() / 2);
+    draws_.push_back({first, appendFlatTriangles(*tm.mesh, tm.name, data)});
   }
   meshVertices_ = gl::Buffer();
   if (!data.empty()) {
     meshVertices_ = gl::Buffer::create(
         data.size() * sizeof(glm::vec3), data.data(), 0,
         "A-buffer mesh vertices (" + std::to_string(data.size() / 6) + " triangles)");
-    bindLayout(meshVao_, meshVertices_);
+    bindFlatTriangleLayout(meshVao_, meshVertices_);
   }
   uploaded_ = meshes;
   uploadedTriangles_ = triangles;
@@ -102,22 +67,12 @@ void ABufferBuild::uploadMeshes(const HybridJob& job) {
 std::pair<double, double> ABufferBuild::depthRange(const HybridJob& job) {
   const Camera& cam = job.fused.camera;
   const glm::dvec3 forward = cameraBasis(cam).forward;
-  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
-  auto add = [&](const glm::dvec3& p) {
-    const double z = glm::dot(p - cam.eye, forward);
-    zmin = std::min(zmin, z);
-    zmax = std::max(zmax, z);
-  };
+  ViewDepthRange depth;
   for (const TranslucentMesh& m : job.meshes)
-    for (const glm::vec3& p : m.mesh->positions) add(glm::dvec3(p));
+    for (const glm::vec3& p : m.mesh->positions) depth.add(cam, forward, glm::dvec3(p));
   for (const FusedVolume& v : job.fused.volumes)
-    for (const glm::dvec3& c : boxCorners(*v.volume)) add(c);
-  const double span = std::max(zmax - zmin, 1e-3);
-  double near = zmin - 0.01 * span, far = zmax + 0.01 * span;
-  // Nothing behind the eye (or the orthographic view plane) is a fragment of the ray.
-  near = cam.orthographic ? std::max(near, 0.0) : std::max(near, 1e-4 * far);
-  if (!(far > near)) far = near + 1.0;
-  return {near, far};
+    for (const glm::dvec3& c : fullBox(*v.volume).corners()) depth.add(cam, forward, c);
+  return depth.planes(cam);
 }
 
 void ABufferBuild::draw(const HybridJob& job, const std::vector<ProxyBox>& proxies,
@@ -162,7 +117,9 @@ void ABufferBuild::draw(const HybridJob& job, const std::vector<ProxyBox>& proxi
       const ProxyBox& proxy = proxies.at(std::size_t(i));
       if (proxy.empty()) continue;  // its function shows nothing: no fragment at all
       drawn.push_back(i);
-      const auto c = boxCorners(*job.fused.volumes[std::size_t(i)].volume, proxy.lo, proxy.hi);
+      const auto c = fusion::OrientedBox{job.fused.volumes[std::size_t(i)].volume->voxelToWorld,
+                                         proxy.lo, proxy.hi}
+                         .corners();
       // Two triangles per face; the winding does not matter (no culling, the entry or exit
       // is decided from the ray's analytic crossings).
       static constexpr int kFaces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
@@ -170,13 +127,13 @@ void ABufferBuild::draw(const HybridJob& job, const std::vector<ProxyBox>& proxi
       for (const auto& f : kFaces) {
         const glm::vec3 a(c[std::size_t(f[0])]), b(c[std::size_t(f[1])]), cc(c[std::size_t(f[2])]),
             d(c[std::size_t(f[3])]);
-        appendTriangle(data, a, b, cc);
-        appendTriangle(data, a, cc, d);
+        appendFlatTriangle(data, a, b, cc);
+        appendFlatTriangle(data, a, cc, d);
       }
     }
     gl::writeBuffer(proxyVertices_, data.data(), data.size() * sizeof(glm::vec3),
                     "A-buffer proxy boxes");
-    bindLayout(proxyVao_, proxyVertices_);
+    bindFlatTriangleLayout(proxyVao_, proxyVertices_);
     const GLuint pp = proxyProgram_.id();
     uniformMatrix(pp, "viewProjection", vp);
     glUseProgram(pp);

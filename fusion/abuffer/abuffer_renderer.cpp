@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "data/error.h"
+#include "fusion/abuffer/depth_complexity.h"
 #include "fusion/render/fused_params.h"
 #include "renderer/gl/context.h"
 
@@ -36,8 +37,6 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
   if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
     throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                 " is outside 1..16384");
-  if (s.width > 65536 || s.height > 65536)
-    throw Error("the A-buffer packs pixel coordinates in 16 bits");
   const int n = int(job.fused.volumes.size());
   requireComputeTextureUnits(n + 1, "hybrid frame", "one per volume, the TF tables");
   if (!pool_ || poolCapBytes_ != options.maxPoolBytes) {
@@ -165,6 +164,7 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
 
   if (stats) {
     st.depthComplexity = pool_->readCounts();
+    st.dch = depthComplexityHistogram(DepthComplexity{s.width, s.height, st.depthComplexity});
     st.pixelStats.resize(pixels);
     glGetNamedBufferSubData(pixelStats_.id(), 0, GLsizeiptr(pixels * 16), st.pixelStats.data());
     for (std::size_t i = 0; i < pixels; ++i) {

@@ -39,6 +39,7 @@ struct ABufferStats {
   std::uint32_t maxPasses = 0;   // the most ppDP passes of one pixel
   std::uint64_t samples = 0;     // volume samples
   std::vector<std::uint32_t> depthComplexity;  // per pixel, row 0 at the top
+  std::vector<std::uint64_t> dch;              // its histogram (depth_complexity.h)
   std::vector<BucketReport> buckets;           // the non-empty ones, in plan order
   // Per pixel: fragments applied, their order hash (hybrid_job.h), passes, fragments held.
   std::vector<glm::uvec4> pixelStats;

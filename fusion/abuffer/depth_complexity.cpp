@@ -10,6 +10,7 @@
 #include "data/error.h"
 #include "data/file_replace.h"
 #include "data/io/load_volume.h"
+#include "fusion/abuffer/abuffer_options.h"
 
 namespace easel {
 
@@ -57,12 +58,13 @@ std::vector<std::uint64_t> bucketPopulations(const std::vector<std::uint64_t>& h
       throw Error("ppAO array sizes must increase: " + std::to_string(arraySizes[i]) + " follows " +
                   std::to_string(arraySizes[i - 1]));
   }
-  std::vector<std::uint64_t> out(arraySizes.size() + 1, 0);
-  std::size_t bucket = 0;
-  for (std::size_t c = 1; c < hist.size(); ++c) {
-    while (bucket < arraySizes.size() && std::size_t(arraySizes[bucket]) < c) ++bucket;
-    out[bucket] += hist[c];
-  }
+  // The renderers' rule (abuffer_options.h bucketOf), with the deep pixels in a last bucket.
+  std::vector<BucketSpec> plan;
+  for (int s : arraySizes) plan.push_back({s, false});
+  plan.push_back({0, true});
+  std::vector<std::uint64_t> out(plan.size(), 0);
+  for (std::size_t c = 1; c < hist.size(); ++c)
+    out[std::size_t(bucketOf(plan, std::uint32_t(c)))] += hist[c];
   return out;
 }
 
@@ -70,8 +72,8 @@ std::uint64_t droppedFragments(const std::vector<std::uint64_t>& hist, int array
   if (arraySize < 0)
     throw Error("array size " + std::to_string(arraySize) + " must not be negative");
   std::uint64_t dropped = 0;
-  for (std::size_t c = std::size_t(arraySize) + 1; c < hist.size(); ++c)
-    dropped += hist[c] * (c - std::size_t(arraySize));
+  for (std::size_t c = 1; c < hist.size(); ++c)
+    dropped += hist[c] * droppedInBucket({arraySize, false}, std::uint32_t(c));
   return dropped;
 }
 

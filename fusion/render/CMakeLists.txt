@@ -7,6 +7,7 @@ target_include_directories(easel_fusion_cpu PUBLIC ${EASEL_ROOT})
 target_link_libraries(easel_fusion_cpu PUBLIC easel_fusion_bsp easel_reference easel_tf easel_data)
 easel_warnings(easel_fusion_cpu)
 
-add_library(easel_fusion fused_raycaster.cpp fused_volume_uploads.cpp mesh_pass.cpp image_intermix.cpp fused_frame.cpp)
+add_library(easel_fusion fused_raycaster.cpp fused_volume_uploads.cpp flat_triangles.cpp
+            mesh_pass.cpp image_intermix.cpp fused_frame.cpp)
 target_link_libraries(easel_fusion PUBLIC easel_fusion_cpu easel_renderer)
 easel_warnings(easel_fusion)

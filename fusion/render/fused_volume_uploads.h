@@ -31,7 +31,7 @@ class FusedVolumeUploads {
     VolumeTexture gpu;
     MinMaxGrid grid;  // for the visible extent (kExtentBlock)
     // The visible extent in index space, for the table and weight it was found with: finding
-    // it reads every brick, so the BSP raycaster redoes it only when those change (a TF edit).
+    // it reads every brick, so visibleExtent() redoes it only when those change (a TF edit).
     std::vector<glm::vec4> extentTable;
     double extentLo = 0.0, extentHi = 0.0, extentWeight = -1.0;
     std::optional<fusion::OrientedBox> extent;

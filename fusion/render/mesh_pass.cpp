@@ -3,19 +3,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <limits>
 
 #include "data/error.h"
+#include "fusion/render/flat_triangles.h"
 #include "renderer/shader/assembler.h"
 #include "renderer/shader/compile.h"
 
 namespace easel {
 
-glm::dmat4 meshViewProjection(const Camera& cam, int width, int height, double near,
-                              double far) {
+glm::dmat4 meshViewProjection(const Camera& cam, int width, int height, double near, double far) {
   const CameraBasis b = cameraBasis(cam);
   const double h = viewPlaneHeight(cam);
   const double w = h * double(width) / double(height);
@@ -47,9 +46,9 @@ glm::dmat4 meshViewProjection(const Camera& cam, int width, int height, double n
 
 MeshPass::MeshPass() {
   const auto loader = shader::directoryLoader(shader::defaultShaderDir());
-  program_ = shader::compileGraphics(shader::assemble("fusion/mesh.vert.glsl", {}, loader),
-                                     shader::assemble("fusion/mesh.frag.glsl", {}, loader),
-                                     "fusion/mesh");
+  program_ =
+      shader::compileGraphics(shader::assemble("fusion/mesh.vert.glsl", {}, loader),
+                              shader::assemble("fusion/mesh.frag.glsl", {}, loader), "fusion/mesh");
   vao_ = gl::createVertexArray("opaque meshes");
   framebuffer_ = gl::createFramebuffer("opaque mesh pass");
 }
@@ -62,36 +61,17 @@ void MeshPass::upload(const FusedJob& job) {
     triangles.push_back(m.mesh->triangles.size());
   }
   if (vertices_ && meshes == uploaded_ && triangles == uploadedTriangles_) return;
-  // Each triangle's three vertices carry its face normal: flat shading without a geometry stage.
   std::vector<glm::vec3> data;
   draws_.clear();
   for (const OpaqueMesh& om : job.meshes) {
-    const Mesh& m = *om.mesh;
     const int first = int(data.size() / 2);
-    for (const auto& t : m.triangles) {
-      for (std::uint32_t i : t)
-        if (i >= m.positions.size())
-          throw Error(om.name + ": triangle vertex index " + std::to_string(i) +
-                      " is out of range (" + std::to_string(m.positions.size()) + " vertices)");
-      const glm::vec3 a = m.positions[t[0]], b = m.positions[t[1]], c = m.positions[t[2]];
-      const glm::vec3 n = glm::cross(b - a, c - a);
-      for (const glm::vec3& p : {a, b, c}) {
-        data.push_back(p);
-        data.push_back(n);
-      }
-    }
-    draws_.push_back({first, int(data.size() / 2) - first});
+    draws_.push_back({first, appendFlatTriangles(*om.mesh, om.name, data)});
   }
   vertices_ = gl::Buffer();
-  vertices_ = gl::Buffer::create(data.size() * sizeof(glm::vec3), data.data(), 0,
-                                 "opaque mesh vertices (" + std::to_string(data.size() / 6) +
-                                     " triangles)");
-  glVertexArrayVertexBuffer(vao_.id(), 0, vertices_.id(), 0, 2 * sizeof(glm::vec3));
-  for (GLuint a = 0; a < 2; ++a) {
-    glEnableVertexArrayAttrib(vao_.id(), a);
-    glVertexArrayAttribFormat(vao_.id(), a, 3, GL_FLOAT, GL_FALSE, a * sizeof(glm::vec3));
-    glVertexArrayAttribBinding(vao_.id(), a, 0);
-  }
+  vertices_ = gl::Buffer::create(
+      data.size() * sizeof(glm::vec3), data.data(), 0,
+      "opaque mesh vertices (" + std::to_string(data.size() / 6) + " triangles)");
+  bindFlatTriangleLayout(vao_, vertices_);
   uploaded_ = meshes;
   uploadedTriangles_ = triangles;
 }
@@ -112,28 +92,19 @@ void MeshPass::render(const FusedJob& job) {
     glNamedFramebufferTexture(framebuffer_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
     const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glNamedFramebufferDrawBuffers(framebuffer_.id(), 2, buffers);
-    if (glCheckNamedFramebufferStatus(framebuffer_.id(), GL_FRAMEBUFFER) !=
-        GL_FRAMEBUFFER_COMPLETE)
+    if (glCheckNamedFramebufferStatus(framebuffer_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw Error("the opaque-mesh framebuffer is incomplete on this GL implementation");
     width_ = w;
     height_ = h;
   }
   upload(job);
 
-  // Near and far planes from the meshes' extent along the view axis; the near plane stays in
-  // front of the eye (nothing behind it can end a ray).
-  const CameraBasis b = cameraBasis(job.camera);
-  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  // Near and far planes from the meshes' extent along the view axis.
+  const glm::dvec3 forward = cameraBasis(job.camera).forward;
+  ViewDepthRange depth;
   for (const OpaqueMesh& m : job.meshes)
-    for (const glm::vec3& p : m.mesh->positions) {
-      const double z = glm::dot(glm::dvec3(p) - job.camera.eye, b.forward);
-      zmin = std::min(zmin, z);
-      zmax = std::max(zmax, z);
-    }
-  const double span = std::max(zmax - zmin, 1e-3);
-  double near = zmin - 0.01 * span, far = zmax + 0.01 * span;
-  if (!job.camera.orthographic) near = std::max(near, 1e-4 * far);
-  if (job.camera.orthographic) near = std::max(near, 0.0);
+    for (const glm::vec3& p : m.mesh->positions) depth.add(job.camera, forward, glm::dvec3(p));
+  const auto [near, far] = depth.planes(job.camera);
   const glm::mat4 vp(meshViewProjection(job.camera, w, h, near, far));
 
   const float clearColour[4] = {0.0f, 0.0f, 0.0f, 0.0f};
@@ -154,8 +125,8 @@ void MeshPass::render(const FusedJob& job) {
                             glm::value_ptr(vp));
   glProgramUniform3f(p, glGetUniformLocation(p, "eye"), float(job.camera.eye.x),
                      float(job.camera.eye.y), float(job.camera.eye.z));
-  glProgramUniform3f(p, glGetUniformLocation(p, "forward"), float(b.forward.x),
-                     float(b.forward.y), float(b.forward.z));
+  glProgramUniform3f(p, glGetUniformLocation(p, "forward"), float(forward.x), float(forward.y),
+                     float(forward.z));
   glProgramUniform1i(p, glGetUniformLocation(p, "orthographic"), job.camera.orthographic ? 1 : 0);
   glProgramUniform2f(p, glGetUniformLocation(p, "meshShading"), float(job.meshShading.ambient),
                      float(job.meshShading.diffuse));
