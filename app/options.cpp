@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <regex>
 #include <vector>
@@ -55,7 +57,66 @@ void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o) {
                  "(default: $EASEL_GL_BACKEND or auto)");
   cmd.add_option("--gpu-budget", o.gpuBudgetMiB,
                  "GPU memory budget in MiB (software GL has no memory query)");
+  cmd.add_option("--crop-box", o.cropBox,
+                 "Keep only the world-space box x0,y0,z0,x1,y1,z1 (mm) of the volumes "
+                 "(replaces the scene's; docs/clipping.md)");
+  cmd.add_option("--clip-plane", o.clipPlanes,
+                 "Clip plane px,py,pz,nx,ny,nz (world mm): the side the normal points to is "
+                 "kept (repeatable, at most 4; replaces the scene's)")
+      ->allow_extra_args(false);
+  cmd.add_flag("--no-clip", o.noClip, "Ignore the scene's crop box and clip planes");
 }
+
+namespace {
+
+// "a,b,c,d,e,f" -> six finite numbers; `option` and `meaning` word the error.
+std::array<double, 6> sixNumbers(const std::string& option, const std::string& text,
+                                 const std::string& meaning) {
+  std::array<double, 6> v{};
+  std::size_t start = 0;
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t comma = text.find(',', start);
+    const bool last = i == 5;
+    if (last != (comma == std::string::npos))
+      throw Error(option + " '" + text + "': expected six comma-separated numbers " + meaning);
+    const std::string part = text.substr(start, last ? std::string::npos : comma - start);
+    std::size_t used = 0;
+    try {
+      v[std::size_t(i)] = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || !std::isfinite(v[std::size_t(i)]))
+      throw Error(option + " '" + text + "': '" + part + "' is not a finite number (expected " +
+                  meaning + ")");
+    start = comma + 1;
+  }
+  return v;
+}
+
+void applyClipOptions(const CommonRenderOptions& o, RenderSettings& s) {
+  if (o.noClip && (!o.cropBox.empty() || !o.clipPlanes.empty()))
+    throw Error("--no-clip contradicts --crop-box / --clip-plane");
+  if (o.noClip) s.clipping = Clipping{};
+  if (!o.cropBox.empty()) {
+    const auto v = sixNumbers("--crop-box", o.cropBox, "x0,y0,z0,x1,y1,z1");
+    Clipping c;
+    c.cropBox = CropBox{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    c.validate("--crop-box '" + o.cropBox + "'");
+    s.clipping.cropBox = c.cropBox;
+  }
+  if (!o.clipPlanes.empty()) {
+    Clipping c;
+    for (const std::string& text : o.clipPlanes) {
+      const auto v = sixNumbers("--clip-plane", text, "px,py,pz,nx,ny,nz");
+      c.planes.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+      c.validate("--clip-plane '" + text + "'");
+    }
+    s.clipping.planes = c.planes;
+  }
+}
+
+}  // namespace
 
 void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
   if (!o.size.empty()) {
@@ -138,6 +199,7 @@ void applyCommonOptions(const CommonRenderOptions& o, RenderSettings& s) {
       throw Error("--early-termination must be in (0, 1]");
     s.earlyTermination = *o.earlyTermination;
   }
+  applyClipOptions(o, s);
 }
 
 void applyChannelOptions(const CommonRenderOptions& o, Scene& scene) {

@@ -2,6 +2,7 @@
 // Rendering options shared by `render` and `view`.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "data/scene/scene.h"
 #include "renderer/gl/context.h"
@@ -35,6 +36,9 @@ struct CommonRenderOptions {
   bool dualEnergy = false;           // the input directory holds a dual-energy pair
   std::string backend;
   std::optional<double> gpuBudgetMiB;
+  std::string cropBox;                  // "x0,y0,z0,x1,y1,z1" (world mm): replaces the scene's
+  std::vector<std::string> clipPlanes;  // "px,py,pz,nx,ny,nz", repeatable: replace the scene's
+  bool noClip = false;                  // drop the scene's crop box and clip planes
 };
 
 void addCommonRenderOptions(CLI::App& cmd, CommonRenderOptions& o);

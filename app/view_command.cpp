@@ -2,6 +2,8 @@
 // the command line onto it: the options every input opened in the window gets, and the window's
 // own switches.
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <system_error>
 
 #include "app/commands.h"
 #include "app/condition_options.h"
@@ -20,10 +22,27 @@ struct ViewOptions {
   VesselOptions vessels;
 };
 
+// The request's DICOM series on the scene's only volume. A scene names its series per volume; a
+// phantom or a volume file has none. A path that does not exist is left to the loader.
+void applySeries(const OpenRequest& request, Scene& scene) {
+  if (request.series.empty()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(request.input);
+  const bool dicom = fs::is_directory(p, ec) || p.extension() == ".dcm" || p.extension() == ".DCM";
+  if (p.extension() == ".json" || scene.volumes[0].file.empty() || (fs::exists(p, ec) && !dicom))
+    throw Error(request.input + ": a series (" + request.series +
+                ") picks one of a DICOM folder's series; this is not a DICOM folder or file");
+  scene.volumes[0].series = request.series;
+}
+
 // What the window draws for an input, with the command line's options applied (to the first
 // input and to every file opened later).
-ViewerScene loadForView(const ViewOptions& o, const std::string& input, const Progress& progress) {
+ViewerScene loadForView(const ViewOptions& o, const OpenRequest& request,
+                        const Progress& progress) {
+  const std::string& input = request.input;
   Scene scene = sceneForInput(input);
+  applySeries(request, scene);
   applyTransferFunctionFile(o.common, scene);
   applyChannelOptions(o.common, scene);
   applyCommonOptions(o.common, scene.render);
@@ -32,6 +51,7 @@ ViewerScene loadForView(const ViewOptions& o, const std::string& input, const Pr
   refuseConditionOptionsForFusion(o.conditions, scene);
   ViewerScene v;
   v.input = input;
+  v.series = request.series;
   if (needsABuffer(scene)) {
     v.hybrid = std::make_unique<HybridFrame>(prepareHybridFrame(scene));
   } else if (needsFusion(scene)) {
@@ -61,14 +81,16 @@ void addViewCommand(CLI::App& app, int& exitCode) {
                   "Frame time to hold while interacting (default 50): coarser while dragging");
   cmd->add_flag("--frame-log", w.frameLog, "Print each frame's quality rung and time");
   cmd->add_flag("!--no-panel", w.panel, "No ImGui panel");
+  cmd->add_option("--series", w.series,
+                  "DICOM SeriesInstanceUID to open from the input folder (default: most slices)");
   addCommonRenderOptions(*cmd, o->common);
   addConditionOptions(*cmd, o->conditions);
   addVesselOptions(*cmd, o->vessels);
   cmd->callback([o, &exitCode] {
     ViewerConfig config = o->window;
     const ViewOptions* options = o.get();
-    config.load = [options](const std::string& input, const Progress& progress) {
-      return loadForView(*options, input, progress);
+    config.load = [options](const OpenRequest& request, const Progress& progress) {
+      return loadForView(*options, request, progress);
     };
     runViewer(config);
     exitCode = 0;

@@ -3,6 +3,7 @@
 add_library(easel_data
   volume.cpp
   joint_histogram.cpp
+  value_gradient_histogram.cpp
   channels.cpp
   camera.cpp
   image.cpp

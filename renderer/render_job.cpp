@@ -119,6 +119,7 @@ void RenderJob::checkSupported() const {
   if (boundaryAware()) checkBoundaryAware(name);
   if (shifted()) checkVesselShift(name);
   if (roiDeEmphasis()) checkRoi(name);
+  settings.clipping.validate("render settings");
 }
 
 void RenderJob::checkRoi(const std::string& name) const {

@@ -4,6 +4,8 @@
 //  - rays through pixel centres (data/camera.h), parameter t = world distance in mm;
 //  - samples at t = k * dt for integer k inside the volume's box [-0.5, dims-0.5] (index space),
 //    dt = step * minSpacing, so sample positions do not depend on where a ray enters;
+//  - settings.clipping (crop box, clip planes in world mm; docs/clipping.md) narrows that
+//    interval to the part it keeps, on the same lattice;
 //  - reconstruction in index space (nearest / trilinear / cubic B-spline, clamp to edge);
 //    a sample whose kernel touches a non-finite voxel is transparent;
 //  - classification (RenderSettings::classification): post (after reconstruction; default),

@@ -34,8 +34,18 @@ RecentFiles::RecentFiles(fs::path file, std::string* warning) : file_(std::move(
     if (!list || !list->is_array())
       throw Error(file_.string() + ": expected {\"recent\": [paths]}");
     for (const auto& e : *list) {
-      if (!e.is_string()) throw Error(file_.string() + ": a recent entry is not a path");
-      if (entries_.size() < kMaxRecent) entries_.push_back(e.get<std::string>());
+      OpenRequest r;
+      if (e.is_string()) {
+        r.input = e.get<std::string>();
+      } else if (e.is_object() && e.contains("file") && e["file"].is_string() &&
+                 (!e.contains("series") || e["series"].is_string())) {
+        r.input = e["file"].get<std::string>();
+        r.series = e.value("series", std::string());
+      } else {
+        throw Error(file_.string() +
+                    ": a recent entry is neither a path nor {\"file\": path, \"series\": uid}");
+      }
+      if (entries_.size() < kMaxRecent) entries_.push_back(r);
     }
   } catch (const Error& e) {
     entries_.clear();
@@ -44,16 +54,21 @@ RecentFiles::RecentFiles(fs::path file, std::string* warning) : file_(std::move(
   }
 }
 
-std::string RecentFiles::add(const std::string& path) {
-  entries_.erase(std::remove(entries_.begin(), entries_.end(), path), entries_.end());
-  entries_.insert(entries_.begin(), path);
+std::string RecentFiles::add(const OpenRequest& entry) {
+  entries_.erase(std::remove(entries_.begin(), entries_.end(), entry), entries_.end());
+  entries_.insert(entries_.begin(), entry);
   if (entries_.size() > kMaxRecent) entries_.resize(kMaxRecent);
   if (!writable_) return "";
   try {
     std::error_code ec;
     fs::create_directories(file_.parent_path(), ec);
     replaceJsonFile(file_, "recent files", [&] {
-      return nlohmann::json{{"version", 1}, {"recent", entries_}}.dump(2) + "\n";
+      // Entries without a series stay plain strings, so older builds still read the list.
+      nlohmann::json list = nlohmann::json::array();
+      for (const OpenRequest& r : entries_)
+        list.push_back(r.series.empty() ? nlohmann::json(r.input)
+                                        : nlohmann::json{{"file", r.input}, {"series", r.series}});
+      return nlohmann::json{{"version", 1}, {"recent", list}}.dump(2) + "\n";
     });
   } catch (const Error& e) {
     return e.what();

@@ -1,5 +1,9 @@
 #include "app/viewer/scene_loader.h"
 
+#include <chrono>
+
+#include "app/viewer/dicom_access.h"
+
 namespace easel {
 
 SceneLoader::~SceneLoader() {
@@ -7,7 +11,7 @@ SceneLoader::~SceneLoader() {
   if (worker_.joinable()) worker_.join();
 }
 
-bool SceneLoader::start(const std::string& input) {
+bool SceneLoader::start(const OpenRequest& request) {
   if (busy_) return false;
   if (worker_.joinable()) worker_.join();
   busy_ = true;
@@ -16,11 +20,11 @@ bool SceneLoader::start(const std::string& input) {
   fraction_ = 0.0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    input_ = input;
+    request_ = request;
     stage_ = "opening";
     error_.clear();
   }
-  worker_ = std::thread([this, input] {
+  worker_ = std::thread([this, request] {
     Progress progress;
     progress.cancel = &cancel_;
     progress.report = [this](double f, const std::string& stage) {
@@ -31,7 +35,13 @@ bool SceneLoader::start(const std::string& input) {
     ViewerScene scene;
     std::string error;
     try {
-      scene = load_(input, progress);
+      // An abandoned series scan may still be reading a DICOM folder: wait for it.
+      std::unique_lock<std::timed_mutex> dicom(dicomAccess(), std::defer_lock);
+      while (!dicom.try_lock_for(std::chrono::milliseconds(50))) {
+        progress(0.0, "waiting for a DICOM folder scan to finish");
+        progress.checkCancel();
+      }
+      scene = load_(request, progress);
       progress.checkCancel();
     } catch (const Cancelled&) {
       error = "cancelled";
@@ -54,9 +64,9 @@ std::string SceneLoader::stage() const {
   return stage_;
 }
 
-std::string SceneLoader::input() const {
+OpenRequest SceneLoader::request() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return input_;
+  return request_;
 }
 
 bool SceneLoader::take(ViewerScene& scene, std::string& error) {

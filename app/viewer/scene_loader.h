@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 
+#include "app/viewer/open_request.h"
 #include "classify/progress.h"
 #include "fusion/abuffer/hybrid_frame.h"
 #include "fusion/render/fused_frame.h"
@@ -21,12 +22,13 @@ namespace easel {
 // meshes, through the A-buffer). Exactly one is set.
 struct ViewerScene {
   std::string input;
+  std::string series;  // the OpenRequest's
   std::unique_ptr<Frame> single;
   std::unique_ptr<FusedFrame> fused;
   std::unique_ptr<HybridFrame> hybrid;
 };
 
-using SceneLoadFunction = std::function<ViewerScene(const std::string& input, const Progress&)>;
+using SceneLoadFunction = std::function<ViewerScene(const OpenRequest&, const Progress&)>;
 
 class SceneLoader {
  public:
@@ -35,14 +37,14 @@ class SceneLoader {
   SceneLoader(const SceneLoader&) = delete;
   SceneLoader& operator=(const SceneLoader&) = delete;
 
-  // Starts loading `input` (ignored while a load runs: false).
-  bool start(const std::string& input);
+  // Starts loading `request` (ignored while a load runs: false).
+  bool start(const OpenRequest& request);
   bool busy() const { return busy_.load(); }
   void cancel() { cancel_ = true; }
   // Progress of the running load.
   double fraction() const { return fraction_.load(); }
   std::string stage() const;
-  std::string input() const;
+  OpenRequest request() const;  // the running (or last) load's
 
   // Once a load has finished: true, with the scene in `scene` or the reason in `error`
   // ("cancelled" when cancelled).
@@ -54,7 +56,8 @@ class SceneLoader {
   std::atomic<bool> busy_{false}, done_{false}, cancel_{false};
   std::atomic<double> fraction_{0.0};
   mutable std::mutex mutex_;
-  std::string stage_, input_, error_;
+  std::string stage_, error_;
+  OpenRequest request_;
   ViewerScene result_;
 };
 

@@ -4,29 +4,33 @@
 #include <cmath>
 
 #include "data/error.h"
-#include "tf/labels.h"
-#include "tf/presets.h"
-#include "tf/tf_file.h"
 
 namespace easel {
 
 namespace {
 
-// Colours for new widgets, by index: distinct and light enough to read over the histogram.
-const glm::dvec3 kNewColours[] = {{0.95, 0.75, 0.55}, {0.85, 0.25, 0.2}, {0.95, 0.95, 0.9},
-                                  {0.35, 0.6, 0.95},  {0.5, 0.85, 0.45}, {0.9, 0.8, 0.3}};
-
 double gaussianHalfWidth(const Widget& w) { return 2.0 * w.p[1]; }
+
+// A points widget's own opacity at x, as Widget::opacityAt interpolates it (ends held), without
+// its widget opacity and whether it is drawn.
+double pointsOpacity(const std::vector<OpacityPoint>& pts, double x) {
+  if (x <= pts.front().value) return pts.front().opacity;
+  if (x >= pts.back().value) return pts.back().opacity;
+  const auto b = std::upper_bound(pts.begin(), pts.end(), x,
+                                  [](double v, const OpacityPoint& q) { return v < q.value; });
+  const auto a = b - 1;
+  const double span = b->value - a->value;
+  if (span <= 0.0) return b->opacity;
+  return a->opacity + (b->opacity - a->opacity) * ((x - a->value) / span);
+}
 
 }  // namespace
 
 TfEditor::TfEditor(TransferFunction tf, glm::dvec2 valueRange, std::size_t undoDepth)
-    : tf_(std::move(tf)),
-      saved_(tf_),
-      range_(valueRange),
-      depth_(std::max<std::size_t>(undoDepth, 1)) {
-  if (tf_.is2D())
-    throw Error("the transfer-function editor edits 1D functions; '" + tf_.name() + "' is 2D");
+    : TfEditorBase(std::move(tf), undoDepth), range_(valueRange) {
+  if (this->tf().is2D())
+    throw Error("the transfer-function editor edits 1D functions; '" + this->tf().name() +
+                "' is 2D");
   if (!(range_.y > range_.x) || !std::isfinite(range_.x) || !std::isfinite(range_.y)) {
     // A constant volume: a unit range around its value.
     const double v = std::isfinite(range_.x) ? range_.x : 0.0;
@@ -34,34 +38,11 @@ TfEditor::TfEditor(TransferFunction tf, glm::dvec2 valueRange, std::size_t undoD
   }
 }
 
-void TfEditor::checkIndex(int i) const {
-  if (i < 0 || std::size_t(i) >= tf_.widgets().size())
-    throw Error("no widget " + std::to_string(i) + " (the function has " +
-                std::to_string(tf_.widgets().size()) + ")");
-}
+TfEditor::TfEditor(TransferFunction tf, glm::dvec2 valueRange, std::size_t undoDepth, Canvas2D)
+    : TfEditorBase(std::move(tf), undoDepth), range_(valueRange) {}
 
-void TfEditor::snapshot() {
-  if (dragging_) {
-    if (dragRecorded_) return;
-    dragRecorded_ = true;
-  }
-  undo_.push_back(tf_);
-  while (undo_.size() > depth_) undo_.pop_front();
-  redo_.clear();
-}
-
-void TfEditor::commit(std::vector<Widget> widgets) {
-  TransferFunction next(std::move(widgets), tf_.combineRule(), tf_.name());
-  next.opacityUnitDistance = tf_.opacityUnitDistance;
-  next.conditions = tf_.conditions;
-  replace(std::move(next));
-}
-
-void TfEditor::replace(TransferFunction tf) {
-  if (tf == tf_) return;
-  snapshot();
-  tf_ = std::move(tf);
-  ++revision_;
+std::string TfEditor::whyNot(const TransferFunction& t) const {
+  return t.is2D() ? "is a 2D transfer function; this editor edits 1D functions" : "";
 }
 
 int TfEditor::addWidget(WidgetShape shape, double value, double opacity) {
@@ -83,17 +64,17 @@ int TfEditor::addWidget(WidgetShape shape, double value, double opacity) {
       n.p = {value - 0.5 * w, value + 0.5 * w, 0.0, 0.0};
   }
   n.opacity = std::clamp(opacity, 0.0, 1.0);
-  n.colour = kNewColours[tf_.widgets().size() % std::size(kNewColours)];
-  for (const Widget& o : tf_.widgets()) n.z = std::max(n.z, o.z + 1);
-  std::vector<Widget> widgets = tf_.widgets();
+  n.colour = newColour();
+  n.z = newZ();
+  std::vector<Widget> widgets = tf().widgets();
   widgets.push_back(n);
   commit(std::move(widgets));
-  return int(tf_.widgets().size()) - 1;
+  return int(tf().widgets().size()) - 1;
 }
 
 void TfEditor::move(int i, double dValue, double dOpacity) {
   checkIndex(i);
-  std::vector<Widget> widgets = tf_.widgets();
+  std::vector<Widget> widgets = tf().widgets();
   Widget& w = widgets[std::size_t(i)];
   switch (w.shape) {
     case WidgetShape::Trapezoid:
@@ -119,7 +100,7 @@ void TfEditor::resize(int i, TfHandle handle, double dValue) {
   if (handle != TfHandle::LeftEdge && handle != TfHandle::RightEdge)
     throw Error("a widget is resized by its left or right edge");
   const bool left = handle == TfHandle::LeftEdge;
-  std::vector<Widget> widgets = tf_.widgets();
+  std::vector<Widget> widgets = tf().widgets();
   Widget& w = widgets[std::size_t(i)];
   const glm::dvec2 e = edges(i);
   const double m = minWidth();
@@ -141,90 +122,109 @@ void TfEditor::resize(int i, TfHandle handle, double dValue) {
   commit(std::move(widgets));
 }
 
-void TfEditor::remove(int i) {
+const Widget& TfEditor::pointsWidget(int i) const {
   checkIndex(i);
-  std::vector<Widget> widgets = tf_.widgets();
-  widgets.erase(widgets.begin() + i);
+  const Widget& w = tf().widgets()[std::size_t(i)];
+  if (w.shape != WidgetShape::Points)
+    throw Error("widget " + std::to_string(i) + " is a " + shapeName(w.shape) +
+                ", not a points widget: it has no control points");
+  return w;
+}
+
+const Widget& TfEditor::pointsWidget(int i, int k) const {
+  const Widget& w = pointsWidget(i);
+  if (k < 0 || std::size_t(k) >= w.opacityPoints.size())
+    throw Error("widget " + std::to_string(i) + " has no point " + std::to_string(k) + " (it has " +
+                std::to_string(w.opacityPoints.size()) + ")");
+  return w;
+}
+
+void TfEditor::movePoint(int i, int k, double dValue, double dOpacity) {
+  pointsWidget(i, k);
+  if (!std::isfinite(dValue) || !std::isfinite(dOpacity))
+    throw Error("a point moves by finite amounts");
+  std::vector<Widget> widgets = tf().widgets();
+  auto& pts = widgets[std::size_t(i)].opacityPoints;
+  OpacityPoint& q = pts[std::size_t(k)];
+  double v = q.value + dValue;
+  if (k > 0) v = std::max(v, pts[std::size_t(k) - 1].value);
+  if (std::size_t(k) + 1 < pts.size()) v = std::min(v, pts[std::size_t(k) + 1].value);
+  q.value = v;
+  q.opacity = std::clamp(q.opacity + dOpacity, 0.0, 1.0);
   commit(std::move(widgets));
 }
 
-void TfEditor::setColour(int i, const glm::dvec3& rgb) {
-  checkIndex(i);
-  std::vector<Widget> widgets = tf_.widgets();
-  widgets[std::size_t(i)].colour = glm::clamp(rgb, glm::dvec3(0.0), glm::dvec3(1.0));
-  widgets[std::size_t(i)].colourPoints.clear();  // a points widget becomes one colour
+int TfEditor::addPoint(int i, double value) {
+  pointsWidget(i);
+  if (!std::isfinite(value)) throw Error("a point's value must be finite");
+  std::vector<Widget> widgets = tf().widgets();
+  auto& pts = widgets[std::size_t(i)].opacityPoints;
+  const OpacityPoint q{value, pointsOpacity(pts, value)};
+  const auto at = std::upper_bound(pts.begin(), pts.end(), value,
+                                   [](double v, const OpacityPoint& p) { return v < p.value; });
+  const int k = int(at - pts.begin());
+  pts.insert(at, q);
+  commit(std::move(widgets));
+  return k;
+}
+
+void TfEditor::removePoint(int i, int k) {
+  const Widget& w = pointsWidget(i, k);
+  if (w.opacityPoints.size() <= 2)
+    throw Error("a points widget keeps at least 2 points (widget " + std::to_string(i) +
+                " has " + std::to_string(w.opacityPoints.size()) + "); delete the widget instead");
+  std::vector<Widget> widgets = tf().widgets();
+  auto& pts = widgets[std::size_t(i)].opacityPoints;
+  pts.erase(pts.begin() + k);
   commit(std::move(widgets));
 }
 
-void TfEditor::setOpacity(int i, double opacity) {
-  checkIndex(i);
-  std::vector<Widget> widgets = tf_.widgets();
-  widgets[std::size_t(i)].opacity = std::clamp(opacity, 0.0, 1.0);
+int TfEditor::nearestColourPoint(int i, int k) const {
+  const Widget& w = pointsWidget(i, k);
+  const double v = w.opacityPoints[std::size_t(k)].value;
+  int nearest = -1;
+  for (std::size_t c = 0; c < w.colourPoints.size(); ++c)
+    if (nearest < 0 || std::abs(w.colourPoints[c].value - v) <
+                           std::abs(w.colourPoints[std::size_t(nearest)].value - v))
+      nearest = int(c);
+  return nearest;
+}
+
+glm::dvec3 TfEditor::pointColour(int i, int k) const {
+  const int c = nearestColourPoint(i, k);
+  const Widget& w = tf().widgets()[std::size_t(i)];
+  return c < 0 ? w.colour : w.colourPoints[std::size_t(c)].rgb;
+}
+
+void TfEditor::setPointColour(int i, int k, const glm::dvec3& rgb) {
+  int c = nearestColourPoint(i, k);
+  std::vector<Widget> widgets = tf().widgets();
+  Widget& w = widgets[std::size_t(i)];
+  if (c < 0) {
+    // One colour: a colour point per opacity point keeps it everywhere but where it is set.
+    for (const OpacityPoint& q : w.opacityPoints) w.colourPoints.push_back({q.value, w.colour});
+    c = k;
+  }
+  w.colourPoints[std::size_t(c)].rgb = glm::clamp(rgb, glm::dvec3(0.0), glm::dvec3(1.0));
   commit(std::move(widgets));
 }
 
-void TfEditor::setLabel(int i, const std::string& label) {
+double TfEditor::curveAt(int i, double value) const {
   checkIndex(i);
-  std::vector<Widget> widgets = tf_.widgets();
-  const std::string canonical = canonicalLabel(label);
-  widgets[std::size_t(i)].label = isVocabularyLabel(canonical) ? canonical : label;
-  commit(std::move(widgets));
+  const Widget& w = tf().widgets()[std::size_t(i)];
+  if (w.shape == WidgetShape::Points) return w.opacity * pointsOpacity(w.opacityPoints, value);
+  return w.opacity * w.shapeAt(value);
 }
 
-void TfEditor::applyPreset(const std::string& name) {
-  TransferFunction p = presetTransferFunction(name);
-  if (p.is2D()) throw Error("preset '" + name + "' is 2D; the editor edits 1D functions");
-  replace(std::move(p));
-}
-
-void TfEditor::load(const std::filesystem::path& path) {
-  TransferFunction t = loadTransferFunction(path);
-  if (t.is2D())
-    throw Error(path.string() + ": a 2D transfer function; the editor edits 1D functions");
-  replace(t);
-  saved_ = std::move(t);
-  lastFile_ = path.string();
-}
-
-void TfEditor::save(const std::filesystem::path& path) {
-  saveTransferFunction(tf_, path);
-  saved_ = tf_;
-  lastFile_ = path.string();
-}
-
-void TfEditor::beginDrag() {
-  dragging_ = true;
-  dragRecorded_ = false;
-}
-
-void TfEditor::endDrag() {
-  dragging_ = false;
-  dragRecorded_ = false;
-}
-
-bool TfEditor::undo() {
-  if (undo_.empty()) return false;
-  endDrag();
-  redo_.push_back(std::move(tf_));
-  tf_ = std::move(undo_.back());
-  undo_.pop_back();
-  ++revision_;
-  return true;
-}
-
-bool TfEditor::redo() {
-  if (redo_.empty()) return false;
-  endDrag();
-  undo_.push_back(std::move(tf_));
-  tf_ = std::move(redo_.back());
-  redo_.pop_back();
-  ++revision_;
-  return true;
+glm::dvec2 TfEditor::pointAt(int i, int k) const {
+  const Widget& w = pointsWidget(i, k);
+  const OpacityPoint& q = w.opacityPoints[std::size_t(k)];
+  return {q.value, w.opacity * q.opacity};
 }
 
 glm::dvec2 TfEditor::edges(int i) const {
   checkIndex(i);
-  const Widget& w = tf_.widgets()[std::size_t(i)];
+  const Widget& w = tf().widgets()[std::size_t(i)];
   switch (w.shape) {
     case WidgetShape::Trapezoid:
       return {w.p[0], w.p[3]};
@@ -241,7 +241,7 @@ glm::dvec2 TfEditor::edges(int i) const {
 }
 
 double TfEditor::centre(int i) const {
-  const Widget& w = tf_.widgets().at(std::size_t(std::max(i, 0)));
+  const Widget& w = tf().widgets().at(std::size_t(std::max(i, 0)));
   if (w.shape == WidgetShape::Gaussian) return w.p[0];
   if (w.shape == WidgetShape::Trapezoid) return 0.5 * (w.p[1] + w.p[2]);
   const glm::dvec2 e = edges(i);
@@ -250,15 +250,27 @@ double TfEditor::centre(int i) const {
 
 TfHit TfEditor::hit(double value, double opacity, double valueTolerance,
                     double opacityTolerance) const {
-  // Topmost first: higher z, then later in the list.
-  std::vector<int> order(tf_.widgets().size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = int(k);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return tf_.widgets()[std::size_t(a)].z > tf_.widgets()[std::size_t(b)].z ||
-           (tf_.widgets()[std::size_t(a)].z == tf_.widgets()[std::size_t(b)].z && a > b);
-  });
+  const std::vector<int> order = topmostFirst();
+  // Control points are small targets within a widget's body or edges: they come first, the
+  // nearest of the topmost widget with one in reach.
   for (int i : order) {
-    const Widget& w = tf_.widgets()[std::size_t(i)];
+    const Widget& w = tf().widgets()[std::size_t(i)];
+    if (w.shape != WidgetShape::Points) continue;
+    int best = -1;
+    double bestD = 2.0;
+    for (std::size_t k = 0; k < w.opacityPoints.size(); ++k) {
+      const glm::dvec2 q = pointAt(i, int(k));
+      const double d = std::max(std::abs(value - q.x) / valueTolerance,
+                                std::abs(opacity - q.y) / opacityTolerance);
+      if (d <= 1.0 && d < bestD) {
+        best = int(k);
+        bestD = d;
+      }
+    }
+    if (best >= 0) return {i, TfHandle::Point, best};
+  }
+  for (int i : order) {
+    const Widget& w = tf().widgets()[std::size_t(i)];
     const glm::dvec2 e = edges(i);
     if (opacity <= w.opacity + opacityTolerance && opacity >= -opacityTolerance) {
       if (std::abs(value - e.x) <= valueTolerance) return {i, TfHandle::LeftEdge};
@@ -266,12 +278,12 @@ TfHit TfEditor::hit(double value, double opacity, double valueTolerance,
     }
   }
   for (int i : order) {
-    const Widget& w = tf_.widgets()[std::size_t(i)];
+    const Widget& w = tf().widgets()[std::size_t(i)];
     const bool atCentre = std::abs(value - centre(i)) <= valueTolerance &&
                           std::abs(opacity - w.opacity) <= opacityTolerance;
     const glm::dvec2 e = edges(i);
     const bool under = value >= e.x && value <= e.y && opacity >= -opacityTolerance &&
-                       opacity <= w.opacity * w.shapeAt(value) + opacityTolerance;
+                       opacity <= curveAt(i, value) + opacityTolerance;
     if (atCentre || under) return {i, TfHandle::Body};
   }
   return {};

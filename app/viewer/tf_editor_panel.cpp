@@ -7,6 +7,8 @@
 #include <cmath>
 #include <vector>
 
+#include "app/viewer/tf_canvas_2d.h"
+#include "app/viewer/tf_editor.h"
 #include "data/error.h"
 #include "data/volume_histograms.h"
 #include "tf/labels.h"
@@ -31,49 +33,12 @@ void attempt(F&& edit, TfEditorSectionResult& r) {
   }
 }
 
-}  // namespace
-
-TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelState& s) {
-  TfEditorSectionResult r;
-  ImGui::Separator();
-  if (!ImGui::CollapsingHeader("Transfer function")) {
-    if (c.editor && s.drag.widget >= 0) c.editor->endDrag();
-    s.drag = {};
-    return r;
-  }
-  if (!c.editor) {
-    ImGui::TextWrapped("%s", c.unavailable.c_str());
-    return r;
-  }
-  TfEditor& ed = *c.editor;
+// The 1D canvas: value along x, opacity up.
+void drawCanvas1D(TfEditor& ed, const Volume* volume, TfEditorPanelState& s,
+                  TfEditorSectionResult& r) {
   const glm::dvec2 range = ed.valueRange();
   const double span = range.y - range.x;
-
-  // Undo / redo, presets, file.
-  ImGui::BeginDisabled(!ed.canUndo());
-  if (ImGui::Button("Undo")) ed.undo();
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!ed.canRedo());
-  if (ImGui::Button("Redo")) ed.redo();
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (ImGui::Button("Presets")) ImGui::OpenPopup("tf-presets");
-  if (ImGui::BeginPopup("tf-presets")) {
-    for (const std::string& name : presetNames())
-      if (ImGui::MenuItem(name.c_str())) attempt([&] { ed.applyPreset(name); }, r);
-    ImGui::EndPopup();
-  }
-  ImGui::SameLine();
-  ImGui::Checkbox("log histogram", &s.logScale);
   const ImGuiIO& io = ImGui::GetIO();
-  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) && io.KeyCtrl &&
-      !io.WantTextInput) {
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) ed.undo();
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) ed.redo();
-  }
-
-  // The canvas: value along x, opacity up.
   const ImVec2 size(320.0f, 140.0f);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##tf-canvas", size,
@@ -88,7 +53,7 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
   auto yOf = [&](double o) { return end.y - float(o) * size.y; };
   std::shared_ptr<const VolumeHistograms> histograms;
   try {
-    if (c.volume) histograms = c.volume->histograms();
+    if (volume) histograms = volume->histograms();
   } catch (const Error&) {
     // Too large to count: the canvas goes without it.
   }
@@ -105,14 +70,19 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
     }
   }
   const auto& widgets = ed.tf().widgets();
+  // Widgets reach past the value range (a points widget's end points often do); what is drawn
+  // outside could not be grabbed. The margin keeps handles at the border whole.
+  dl->PushClipRect(ImVec2(origin.x - 4.0f, origin.y - 4.0f), ImVec2(end.x + 4.0f, end.y + 4.0f),
+                   true);
   for (std::size_t i = 0; i < widgets.size(); ++i) {
     const Widget& w = widgets[i];
     std::vector<ImVec2> line;
     for (int x = 0; x <= int(size.x); x += 2) {
       const double v = valueAt(origin.x + float(x));
-      const double o = w.opacity * w.shapeAt(v);
+      const double o = ed.curveAt(int(i), v);
       const ImVec2 top(origin.x + float(x), yOf(o));
-      if (o > 0.0) dl->AddLine(ImVec2(top.x, end.y), top, colourOf(w.colour, 0.25 + 0.4 * o), 2.0f);
+      if (o > 0.0)
+        dl->AddLine(ImVec2(top.x, end.y), top, colourOf(w.colourAt(v), 0.25 + 0.4 * o), 2.0f);
       line.push_back(top);
     }
     dl->AddPolyline(line.data(), int(line.size()), colourOf(w.colour, 1.0), 0, 1.5f);
@@ -125,7 +95,19 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
     if (!w.label.empty())
       dl->AddText(ImVec2(xOf(ed.centre(int(i))) + 5.0f, yOf(w.opacity) - 2.0f), handle,
                   w.label.c_str());
+    if (w.shape == WidgetShape::Points) {
+      for (std::size_t k = 0; k < w.opacityPoints.size(); ++k) {
+        const glm::dvec2 q = ed.pointAt(int(i), int(k));
+        const ImVec2 c(xOf(q.x), yOf(q.y));
+        const bool held = selected && s.drag.handle == TfHandle::Point && s.drag.point == int(k);
+        dl->AddRectFilled(ImVec2(c.x - 3.0f, c.y - 3.0f), ImVec2(c.x + 3.0f, c.y + 3.0f),
+                          colourOf(w.colourAt(q.x), 1.0));
+        dl->AddRect(ImVec2(c.x - 3.5f, c.y - 3.5f), ImVec2(c.x + 3.5f, c.y + 3.5f),
+                    held ? IM_COL32(255, 255, 255, 255) : IM_COL32(20, 20, 24, 255));
+      }
+    }
   }
+  dl->PopClipRect();
   dl->AddRect(origin, end, IM_COL32(140, 140, 150, 255));
 
   const ImVec2 mouse = io.MousePos;
@@ -137,6 +119,11 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
       s.drag = h;
       s.dragValue = mv;
       s.dragOpacity = mo;
+      if (h.handle == TfHandle::Point) {
+        const glm::dvec2 q = ed.pointAt(h.widget, h.point);
+        s.grabValue = q.x - mv;
+        s.grabOpacity = q.y - mo;
+      }
       ed.beginDrag();
     }
   }
@@ -144,7 +131,20 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
     if (active && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       r.active = true;
       const double dv = mv - s.dragValue, dop = mo - s.dragOpacity;
-      if (dv != 0.0 || dop != 0.0) {
+      if ((dv != 0.0 || dop != 0.0) && s.drag.handle == TfHandle::Point) {
+        attempt(
+            [&] {
+              const glm::dvec2 q = ed.pointAt(s.drag.widget, s.drag.point);
+              // The canvas shows the point scaled by the widget's opacity; the point's own
+              // opacity is what moves (a widget of opacity 0 keeps its points' heights).
+              const double scale = widgets[std::size_t(s.drag.widget)].opacity;
+              ed.movePoint(s.drag.widget, s.drag.point, mv + s.grabValue - q.x,
+                           scale > 0.0 ? (mo + s.grabOpacity - q.y) / scale : 0.0);
+            },
+            r);
+        s.dragValue = mv;
+        s.dragOpacity = mo;
+      } else if (dv != 0.0 || dop != 0.0) {
         attempt(
             [&] {
               if (s.drag.handle == TfHandle::Body)
@@ -164,6 +164,7 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
     const TfHit h = ed.hit(mv, mo, tolV, tolO);
     s.menuWidget = h.widget;
+    s.menuPoint = h.handle == TfHandle::Point ? h.point : -1;
     s.menuValue = mv;
     if (h.widget >= 0) {
       s.labelText = widgets[std::size_t(h.widget)].label;
@@ -179,12 +180,47 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
       if (ImGui::MenuItem(shapeName(shape))) attempt([&] { ed.addWidget(shape, s.menuValue); }, r);
     ImGui::EndPopup();
   }
+}
+
+// A points widget's items in its right-click menu: on a control point its colour and delete,
+// elsewhere on the curve a new point where it was opened.
+void drawPointItems(TfEditor& ed, int i, TfEditorPanelState& s, TfEditorSectionResult& r) {
+  const std::size_t count = ed.tf().widgets()[std::size_t(i)].opacityPoints.size();
+  ImGui::Separator();
+  const int k = s.menuPoint;
+  if (k < 0 || std::size_t(k) >= count) {
+    if (ImGui::MenuItem("add point here")) {
+      attempt([&] { s.menuPoint = ed.addPoint(i, s.menuValue); }, r);
+      ImGui::CloseCurrentPopup();
+    }
+    return;
+  }
+  const glm::dvec2 q = ed.pointAt(i, k);
+  ImGui::TextDisabled("point %d at %.0f, opacity %.2f", k, q.x, q.y);
+  const glm::dvec3 c = ed.pointColour(i, k);
+  float rgb[3] = {float(c.r), float(c.g), float(c.b)};
+  if (ImGui::ColorEdit3("point colour", rgb))
+    attempt([&] { ed.setPointColour(i, k, {rgb[0], rgb[1], rgb[2]}); }, r);
+  if (ImGui::IsItemActivated()) ed.beginDrag();
+  if (ImGui::IsItemDeactivated()) ed.endDrag();
+  if (ImGui::MenuItem("delete point", nullptr, false, count > 2)) {
+    attempt([&] { ed.removePoint(i, k); }, r);
+    s.menuPoint = -1;
+    ImGui::CloseCurrentPopup();
+  }
+  if (count <= 2 && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("a points widget keeps at least 2 points");
+}
+
+// The right-click menu of a widget (either canvas opens it).
+void drawWidgetMenu(TfEditorBase& ed, TfEditorPanelState& s, TfEditorSectionResult& r) {
   if (ImGui::BeginPopup("tf-widget-menu")) {
     const int i = s.menuWidget;
     if (i < 0 || std::size_t(i) >= ed.tf().widgets().size()) {
       ImGui::CloseCurrentPopup();
     } else {
-      const Widget& w = ed.tf().widgets()[std::size_t(i)];
+      // A copy: an edit below replaces the function's widgets, which a reference would outlive.
+      const Widget w = ed.tf().widgets()[std::size_t(i)];
       ImGui::TextDisabled("%s %d%s%s", shapeName(w.shape), i, w.label.empty() ? "" : ": ",
                           w.label.c_str());
       if (ImGui::BeginMenu("label")) {
@@ -210,21 +246,103 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
       if (ImGui::IsItemActivated()) ed.beginDrag();
       if (ImGui::IsItemDeactivated()) ed.endDrag();
       r.active |= ImGui::IsItemActive();
+      bool deleted = false;
       if (ImGui::MenuItem("delete")) {
         attempt([&] { ed.remove(i); }, r);
+        deleted = true;
         ImGui::CloseCurrentPopup();
       }
+      // A TfEditor2D's functions have no points widgets: a points widget is on a 1D canvas.
+      auto* ed1 = dynamic_cast<TfEditor*>(&ed);
+      if (ed1 && !deleted && w.shape == WidgetShape::Points) drawPointItems(*ed1, i, s, r);
     }
     ImGui::EndPopup();
   }
+}
+
+}  // namespace
+
+TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelState& s) {
+  TfEditorSectionResult r;
+  ImGui::Separator();
+  if (s.openRequested) {
+    ImGui::SetNextItemOpen(true);
+    s.openRequested = false;
+  }
+  if (!ImGui::CollapsingHeader("Transfer function")) {
+    if (c.editor && s.drag.widget >= 0) c.editor->endDrag();
+    s.drag = {};
+    return r;
+  }
+  if (!c.editor) {
+    ImGui::TextWrapped("%s", c.unavailable.c_str());
+    return r;
+  }
+  TfEditorBase& ed = *c.editor;
+
+  // Undo / redo, presets, file.
+  ImGui::BeginDisabled(!ed.canUndo());
+  if (ImGui::Button("Undo")) ed.undo();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!ed.canRedo());
+  if (ImGui::Button("Redo")) ed.redo();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Presets")) ImGui::OpenPopup("tf-presets");
+  if (ImGui::BeginPopup("tf-presets")) {
+    int shown = 0;
+    for (const std::string& name : presetNames()) {
+      if (!ed.canEdit(presetTransferFunction(name))) continue;  // 1D presets on a 2D canvas
+      ++shown;
+      if (ImGui::MenuItem(name.c_str())) attempt([&] { ed.applyPreset(name); }, r);
+    }
+    if (shown == 0) ImGui::TextDisabled("no presets for this canvas");
+    ImGui::EndPopup();
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("log histogram", &s.logScale);
+  const CombineRule rule = ed.tf().combineRule();
+  ImGui::SetNextItemWidth(120.0f);
+  if (ImGui::BeginCombo("combine", combineRuleName(rule))) {
+    for (CombineRule option : {CombineRule::MaxOpacity, CombineRule::Additive})
+      if (ImGui::Selectable(combineRuleName(option), option == rule) && option != rule)
+        attempt([&] { ed.setCombineRule(option); }, r);
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("where widgets overlap: max-opacity takes the most opaque one's opacity, "
+                      "additive their sum (at most 1); colours mix by opacity either way");
+  const ImGuiIO& io = ImGui::GetIO();
+  if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) && io.KeyCtrl &&
+      !io.WantTextInput) {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) ed.undo();
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) ed.redo();
+  }
+
+  // A TfEditor2D is a TfEditor too: ask for it first.
+  if (auto* ed2 = dynamic_cast<TfEditor2D*>(&ed))
+    drawTfCanvas2D(*ed2, c.volume, s, r);
+  else if (auto* ed1 = dynamic_cast<TfEditor*>(&ed))
+    drawCanvas1D(*ed1, c.volume, s, r);
+  drawWidgetMenu(ed, s, r);
 
   ImGui::Text("%zu widgets%s", ed.tf().widgets().size(), ed.dirty() ? " (unsaved changes)" : "");
+  // The field is where the dialogs open (typed, or the last file saved or loaded).
   ImGui::SetNextItemWidth(200.0f);
   ImGui::InputText("##tf-file", &s.path);
   ImGui::SameLine();
-  if (ImGui::Button("Save TF") && !s.path.empty()) attempt([&] { ed.save(s.path); }, r);
+  if (ImGui::Button("Save TF...")) s.saveDialog.open(s.path);
   ImGui::SameLine();
-  if (ImGui::Button("Load TF") && !s.path.empty()) attempt([&] { ed.load(s.path); }, r);
+  if (ImGui::Button("Load TF...")) s.loadDialog.open(s.path);
+  if (auto chosen = s.saveDialog.drawFile()) {
+    s.path = chosen->string();
+    attempt([&] { ed.save(s.path); }, r);
+  }
+  if (auto chosen = s.loadDialog.drawFile()) {
+    s.path = chosen->string();
+    attempt([&] { ed.load(s.path); }, r);
+  }
   return r;
 }
 
@@ -248,6 +366,15 @@ std::optional<std::string> drawUnsavedPrompt(const std::string& what, TfEditorPa
                 what.c_str());
     ImGui::SetNextItemWidth(320.0f);
     ImGui::InputText("file", &s.promptPath);
+    ImGui::SameLine();
+    // Nested in the prompt, so that the prompt stays modal while the file is chosen; choosing
+    // one is the answer (the dialog has asked before replacing a file).
+    if (ImGui::Button("Browse...")) s.promptDialog.open(s.promptPath);
+    if (auto chosen = s.promptDialog.drawFile()) {
+      s.promptPath = chosen->string();
+      answer = "save";
+      *savePath = s.promptPath;
+    }
     if (ImGui::Button("Save TF...") && !s.promptPath.empty()) {
       answer = "save";
       *savePath = s.promptPath;

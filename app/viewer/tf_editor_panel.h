@@ -1,32 +1,62 @@
 #pragma once
-// The panel's transfer-function editor section (issue 9 part 3) over app/viewer/tf_editor.h: a
-// canvas with the volume's histogram behind (linear or log), the widgets drawn in their colour
-// and opacity, dragged by their body to move and by their edges to resize; a right-click menu
-// on a widget (label, colour, delete) and on the empty canvas (add a widget of a shape); a
-// presets menu; Undo / Redo (Ctrl+Z / Ctrl+Y while the section's window has focus); saving and
-// loading a TF file by typed path. And the "unsaved transfer-function changes" prompt.
+// The panel's transfer-function editor section (issue 9 part 3) over app/viewer/tf_editor.h
+// (1D) or tf_editor_2d.h (2D, its canvas in tf_canvas_2d.h): a canvas with the volume's
+// histogram behind (linear or log; 2D: the joint histogram as a density image), the widgets
+// drawn in their colour and opacity, dragged by their body to move and by their edges to
+// resize, a points widget's control points drawn as squares and dragged one by one; a
+// right-click menu on a widget (label, colour, opacity, delete; on a points widget's curve "add
+// point here", on its point the point's colour and "delete point") and on the empty canvas (add
+// a widget of a shape); the combine rule; a presets menu (the presets the editor can edit); Undo /
+// Redo (Ctrl+Z / Ctrl+Y while the section's window has focus); saving and loading a TF file
+// through the file dialogs (app/viewer/file_browser_panel.h). And the "unsaved
+// transfer-function changes" prompt.
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
-#include "app/viewer/tf_editor.h"
+#include "app/viewer/file_browser_panel.h"
+#include "app/viewer/tf_editor_base.h"
+#include "data/histogram.h"
 #include "data/volume.h"
 
 namespace easel {
 
 struct TfEditorControls {
-  TfEditor* editor = nullptr;      // null: the section says why (unavailable)
+  TfEditorBase* editor = nullptr;  // TfEditor or TfEditor2D; null: the section says why
   const Volume* volume = nullptr;  // its histogram is drawn behind the canvas
   std::string unavailable;
+};
+
+// The 2D canvas' histogram (counts per bin), kept while its volume and axes stay the same:
+// counting it is a pass over every voxel.
+struct TfDensityImage {
+  const Volume* volume = nullptr;
+  std::uint64_t volumeRevision = 0;
+  WidgetAxes axes = WidgetAxes::Value;
+  HistogramBins x, y;
+  std::vector<std::uint64_t> counts;  // x.count * y.count, x fastest; empty: none
 };
 
 // What the section keeps between frames.
 struct TfEditorPanelState {
   bool logScale = true;
-  TfHit drag;                                 // the handle being dragged
-  double dragValue = 0.0, dragOpacity = 0.0;  // the pointer's last canvas position
-  int menuWidget = -1;                        // the widget the context menu is for
-  double menuValue = 0.0;                     // where the empty-canvas menu was opened
+  bool openRequested = false;  // open the collapsed section on the next frame (scripts)
+  TfHit drag;                  // the handle being dragged
+  // The pointer's last canvas position (1D: value and opacity; 2D: x and y).
+  double dragValue = 0.0, dragOpacity = 0.0;
+  // A control point's offset from the pointer when grabbed, so it follows the pointer
+  // (clamped where it cannot) rather than accumulating clamped steps.
+  double grabValue = 0.0, grabOpacity = 0.0;
+  int menuWidget = -1;                       // the widget the context menu is for
+  int menuPoint = -1;                        // and the control point (points widgets)
+  double menuValue = 0.0, menuY = 0.0;       // where the empty-canvas menu was opened
+  // path: where Save TF / Load TF open (the last file saved or loaded), also typed.
   std::string labelText, path = "easel-tf.json", promptPath;
+  FileDialog saveDialog{FileDialogMode::Save, "Save TF", ".json"};
+  FileDialog loadDialog{FileDialogMode::Load, "Load TF", ".json"};
+  FileDialog promptDialog{FileDialogMode::Save, "Save TF", ".json"};  // the unsaved prompt's
+  TfDensityImage density;
 };
 
 struct TfEditorSectionResult {

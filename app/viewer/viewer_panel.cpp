@@ -60,7 +60,9 @@ void drawOrientationAxes(const Camera& camera) {
 
 PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
                                const PanelFiles& files, const Camera& camera,
-                               ABufferControls* abuffer, TfEditorControls* tf) {
+                               ABufferControls* abuffer, TfEditorControls* tf,
+                               SceneControls* scene, FeatureControls* features,
+                               ClipControls* clip, int grabbedCropFace) {
   PanelActions a;
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -73,8 +75,8 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     if (ImGui::BeginMenu("File")) {
       if (ImGui::MenuItem("Open...", nullptr, false, !files.loading)) openDialog = true;
       if (files.recent && ImGui::BeginMenu("Recent", !files.recent->empty() && !files.loading)) {
-        for (const std::string& r : *files.recent)
-          if (ImGui::MenuItem(r.c_str())) a.open = r;
+        for (const OpenRequest& r : *files.recent)
+          if (ImGui::MenuItem(r.label().c_str())) a.open = r;
         ImGui::EndMenu();
       }
       if (ImGui::MenuItem("Save screenshot...")) shotDialog = true;
@@ -83,49 +85,28 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     }
     ImGui::EndMenuBar();
   }
-  if (openDialog) ImGui::OpenPopup("Open");
-  if (ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("A volume file, a DICOM folder, a scene (.json) or phantom:NAME");
-    ImGui::SetNextItemWidth(420.0f);
-    const bool enter = ImGui::InputText("##path", &openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if ((ImGui::Button("Open") || enter) && !openPath_.empty()) {
-      a.open = openPath_;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-  if (shotDialog) ImGui::OpenPopup("Save screenshot");
-  if (ImGui::BeginPopupModal("Save screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (openDialog) openDialog_.open();
+  if (auto chosen = openDialog_.draw()) a.open = std::move(*chosen);
+  if (shotDialog) shotDialog_.open(shotPath_);
+  const auto shotSize = [this] {
     ImGui::Text("The rendered image at full quality, drawn again at this size (PNG)");
-    ImGui::SetNextItemWidth(420.0f);
-    ImGui::InputText("file", &shotPath_);
     ImGui::InputInt2("width, height", shotSize_);
     shotSize_[0] = std::clamp(shotSize_[0], 16, 8192);
     shotSize_[1] = std::clamp(shotSize_[1], 16, 8192);
-    if (ImGui::Button("Save") && !shotPath_.empty()) {
-      a.saveScreenshot = shotPath_;
-      a.shotWidth = shotSize_[0];
-      a.shotHeight = shotSize_[1];
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
+  };
+  if (auto chosen = shotDialog_.drawFile(shotSize)) {
+    shotPath_ = chosen->string();
+    a.saveScreenshot = shotPath_;
+    a.shotWidth = shotSize_[0];
+    a.shotHeight = shotSize_[1];
   }
-  if (sceneDialog) ImGui::OpenPopup("Save scene");
-  if (ImGui::BeginPopupModal("Save scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (sceneDialog) sceneDialog_.open(scenePath_);
+  const auto sceneNote = [] {
     ImGui::Text("The session (camera, settings, controls) as a scene `easel render` draws");
-    ImGui::SetNextItemWidth(420.0f);
-    ImGui::InputText("file", &scenePath_);
-    if (ImGui::Button("Save") && !scenePath_.empty()) {
-      a.saveScene = scenePath_;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
+  };
+  if (auto chosen = sceneDialog_.drawFile(sceneNote)) {
+    scenePath_ = chosen->string();
+    a.saveScene = scenePath_;
   }
   if (files.loading) {
     ImGui::Text("opening %s: %s", files.loadingInput.c_str(), files.stage.c_str());
@@ -189,15 +170,39 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     }
     a.active |= ImGui::IsItemActive();
   }
+  if (scene) {
+    const SceneSectionResult r = drawSceneSection(*scene);
+    a.sceneChanged = r.changed;
+    a.active |= r.active;
+    a.editVolume = r.editVolume;
+  }
+  if (clip) {
+    const ClipSectionResult r = drawClipSection(*clip);
+    a.changed |= r.changed;
+    a.active |= r.active;
+  }
+  if (features) {
+    FeatureSectionResult r = drawFeatureSection(*features, featureState_);
+    a.changed |= r.changed;
+    a.active |= r.active;
+    a.reconstructionChanged = r.reconstructionChanged;
+    a.conditions = std::move(r.conditions);
+    if (!r.error.empty()) a.tfError = r.error;
+  }
   if (abuffer && drawABufferSection(*abuffer)) a.changed = true;
   if (tf) {
     const TfEditorSectionResult r = drawTfEditorSection(*tf, tfState_);
     a.active |= r.active;
-    a.tfError = r.error;
+    if (!r.error.empty()) a.tfError = r.error;
   }
   a.answer = drawUnsavedPrompt(files.unsavedPrompt, tfState_, &a.answerFile);
   ImGui::End();
   drawOrientationAxes(camera);
+  if (clip && clip->clipping->cropBox && *clip->showHandles) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    drawCropBoxOverlay(camera, int(size.x), int(size.y), *clip->clipping->cropBox,
+                       grabbedCropFace);
+  }
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return a;

@@ -8,7 +8,11 @@
 #include <vector>
 
 #include "app/viewer/abuffer_panel.h"
+#include "app/viewer/file_browser_panel.h"
 #include "app/viewer/progressive_quality.h"
+#include "app/viewer/clip_panel.h"
+#include "app/viewer/feature_panel.h"
+#include "app/viewer/scene_panel.h"
 #include "app/viewer/tf_editor_panel.h"
 #include "data/standard_views.h"
 #include "renderer/render_job.h"
@@ -22,14 +26,14 @@ struct PanelFiles {
   bool loading = false;
   double fraction = 0.0;
   std::string stage, loadingInput;
-  const std::vector<std::string>* recent = nullptr;
+  const std::vector<OpenRequest>* recent = nullptr;
   std::string error;  // shown in a dialog until dismissed
   // Non-empty ("opening X", "closing the window"): the unsaved transfer-function changes prompt.
   std::string unsavedPrompt;
 };
 
 struct PanelActions {
-  std::optional<std::string> open;  // File > Open or a recent file
+  std::optional<OpenRequest> open;  // File > Open (the browser, the series picker) or Recent
   bool cancelLoad = false;
   bool errorDismissed = false;
   std::optional<std::string> saveScreenshot;  // File > Save screenshot, at shotWidth x shotHeight
@@ -42,6 +46,10 @@ struct PanelActions {
   std::optional<std::string> answer;  // the unsaved-changes prompt: save, discard or cancel
   std::string answerFile;             // save: where
   std::string tfError;                // a TF file that could not be saved or loaded
+  bool sceneChanged = false;          // the scene section edited an object: apply the edits
+  int editVolume = -1;                // >= 0: the editor is to show this volume's function
+  std::optional<SpatialConditions> conditions;  // the function's new spatial conditions
+  bool reconstructionChanged = false;  // standard <-> boundary-aware (the settings are edited)
 };
 
 class ViewerPanel {
@@ -57,15 +65,23 @@ class ViewerPanel {
   // scenes) shows the A-buffer section; `tf` the transfer-function editor's.
   PanelActions draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
                     const PanelFiles& files, const Camera& camera,
-                    ABufferControls* abuffer = nullptr, TfEditorControls* tf = nullptr);
+                    ABufferControls* abuffer = nullptr, TfEditorControls* tf = nullptr,
+                    SceneControls* scene = nullptr, FeatureControls* features = nullptr,
+                    ClipControls* clip = nullptr, int grabbedCropFace = -1);
   // Whether ImGui wants the mouse (the pointer is over the panel): the camera ignores it then.
   bool wantsMouse() const;
+  // Opens the collapsed "Transfer function" section on the next frame (a script's tf show).
+  void openTfEditor() { tfState_.openRequested = true; }
 
  private:
-  std::string openPath_;  // the Open dialog's text
+  FileDialog openDialog_{FileDialogMode::Open, "Open"};
+  FileDialog shotDialog_{FileDialogMode::Save, "Save screenshot", ".png"};
+  FileDialog sceneDialog_{FileDialogMode::Save, "Save scene", ".json"};
+  // Where the save dialogs open: the last file saved (first: in the working directory).
   std::string shotPath_ = "easel-screenshot.png", scenePath_ = "easel-session.json";
   int shotSize_[2] = {1024, 1024};
   TfEditorPanelState tfState_;
+  FeaturePanelState featureState_;
 };
 
 }  // namespace easel

@@ -4,15 +4,22 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <thread>
 
+#include "app/viewer/condition_text.h"
 #include "app/viewer/event_script.h"
 #include "app/viewer/interaction.h"
+#include "app/viewer/pointer_input.h"
 #include "app/viewer/progressive_quality.h"
 #include "app/viewer/recent_files.h"
+#include "app/viewer/scene_edits.h"
+#include "app/viewer/scene_panel.h"
 #include "app/viewer/tf_editor.h"
+#include "app/viewer/tf_editor_2d.h"
 #include "app/viewer/viewer_panel.h"
 #include "data/error.h"
 #include "data/image.h"
@@ -28,8 +35,9 @@ namespace easel {
 namespace {
 
 const char kNoEditor[] =
-    "the transfer-function editor edits 1D functions of single-volume scenes (without vessel "
-    "shifts); this scene has none to edit";
+    "the transfer-function editor edits the 1D and 2D functions of single-volume scenes (without "
+    "vessel shifts) and the 1D functions of fused and hybrid scenes; this scene has none to "
+    "edit";
 
 // Replays a script one event per frame (a drag one step per frame, a widget drag too), so each
 // event is drawn as a user's input would be.
@@ -40,7 +48,8 @@ class ScriptPlayer {
   // Applies the next step; returns the events the loop handles itself (idle, screenshot, key,
   // open, the editor's other events, answer), or null. `editor` is null where the scene has
   // none.
-  const ScriptEvent* step(ViewerInteraction& ui, ProgressiveQuality& quality, TfEditor* editor) {
+  const ScriptEvent* step(ViewerInteraction& ui, PointerInput& pointer, ProgressiveQuality& quality,
+                          TfEditor* editor) {
     if (done()) return nullptr;
     const ScriptEvent& e = events_[next_];
     switch (e.type) {
@@ -52,11 +61,18 @@ class ScriptPlayer {
         try {
           if (dragStep_ == 0) editor->beginDrag();
           ++dragStep_;
-          if (e.handle == "body")
+          const bool vertical = e.handle == "top" || e.handle == "bottom";
+          if (e.point >= 0)
+            editor->movePoint(e.widget, e.point, e.to.x / e.steps, e.to.y / e.steps);
+          else if (e.handle == "body")
             editor->move(e.widget, e.to.x / e.steps, e.to.y / e.steps);
           else
-            editor->resize(e.widget, e.handle == "left" ? TfHandle::LeftEdge : TfHandle::RightEdge,
-                           e.to.x / e.steps);
+            editor->resize(e.widget,
+                           e.handle == "left"    ? TfHandle::LeftEdge
+                           : e.handle == "right" ? TfHandle::RightEdge
+                           : e.handle == "top"   ? TfHandle::TopEdge
+                                                 : TfHandle::BottomEdge,
+                           (vertical ? e.to.y : e.to.x) / e.steps);
           if (dragStep_ < e.steps) return nullptr;
         } catch (const Error& err) {
           std::fprintf(stderr, "easel: error: %s: tf_drag: %s\n", e.where.c_str(), err.what());
@@ -66,12 +82,31 @@ class ScriptPlayer {
         break;
       }
       case ScriptEvent::Type::Drag: {
-        if (dragStep_ == 0) ui.press(e.from.x, e.from.y);
+        if (dragStep_ == 0) pointer.press(e.from.x, e.from.y);
         ++dragStep_;
         const double t = double(dragStep_) / e.steps;
-        ui.move(e.from.x + t * (e.to.x - e.from.x), e.from.y + t * (e.to.y - e.from.y));
+        pointer.move(e.from.x + t * (e.to.x - e.from.x), e.from.y + t * (e.to.y - e.from.y));
         if (dragStep_ < e.steps) return nullptr;
-        ui.release();
+        pointer.release();
+        dragStep_ = 0;
+        break;
+      }
+      case ScriptEvent::Type::CropDrag: {  // a drag that starts on the face's handle
+        if (dragStep_ == 0) {
+          const auto at = pointer.handleOnScreen(CropFace(e.widget));
+          if (!at) {
+            std::fprintf(stderr, "easel: error: %s: crop_drag: no crop box handle %s in view\n",
+                         e.where.c_str(), e.text.c_str());
+            break;
+          }
+          dragFrom_ = *at;
+          pointer.press(at->x, at->y);
+        }
+        ++dragStep_;
+        const double t = double(dragStep_) / e.steps;
+        pointer.move(dragFrom_.x + t * e.to.x, dragFrom_.y + t * e.to.y);
+        if (dragStep_ < e.steps) return nullptr;
+        pointer.release();
         dragStep_ = 0;
         break;
       }
@@ -98,6 +133,7 @@ class ScriptPlayer {
  private:
   std::vector<ScriptEvent> events_;
   std::size_t next_ = 0;
+  glm::dvec2 dragFrom_{0.0};
   int dragStep_ = 0;
 };
 
@@ -115,6 +151,17 @@ struct Shown {
   // kNoEditor says why), and the editor revision the job's table was baked from.
   std::unique_ptr<TfEditor> editor;
   std::uint64_t bakedRevision = 0;
+  // Fused and hybrid scenes: the scene panel's edits, and one editor per volume with a 1D
+  // function; `editor` holds the edited volume's (editorVolume), the others wait in `parked`.
+  std::unique_ptr<SceneEdits> edits;
+  SceneEdits applied;  // the edits last drawn: what an edit that cannot be drawn returns to
+  std::vector<std::unique_ptr<TfEditor>> parked;
+  int editorVolume = -1;
+  bool conditionsEdited = false;  // the frame's function has new conditions (no editor)
+  bool dirtyEditor() const {
+    if (editor && editor->dirty()) return true;
+    return std::any_of(parked.begin(), parked.end(), [](const auto& e) { return e && e->dirty(); });
+  }
   RenderSettings& settings() {
     if (scene.hybrid) return scene.hybrid->job.fused.settings;
     return scene.fused ? scene.fused->job.settings : scene.single->job.settings;
@@ -150,6 +197,91 @@ struct Shown {
   }
 };
 
+// The scene panel's edits of a fused or hybrid scene as loaded, and an editor for each volume
+// whose function is 1D (the first such one is edited).
+void startSceneEdits(Shown& s) {
+  FusedFrame& frame = s.scene.hybrid ? s.scene.hybrid->loaded : *s.scene.fused;
+  FusedJob loaded = s.scene.hybrid ? s.scene.hybrid->job.fused : frame.job;
+  std::vector<double> opacities;
+  if (s.scene.hybrid) {
+    loaded.meshes.clear();
+    for (const TranslucentMesh& m : s.scene.hybrid->job.meshes) {
+      loaded.meshes.push_back({m.mesh, glm::dvec3(m.colour), m.name});
+      opacities.push_back(m.colour.a);
+    }
+  }
+  std::vector<Volume*> volumes;
+  for (const auto& v : frame.volumes) volumes.push_back(v.get());
+  s.edits = std::make_unique<SceneEdits>(frame.scene, loaded, volumes, opacities);
+  s.applied = *s.edits;
+  for (const VolumeEdit& v : s.edits->volumes()) {
+    std::unique_ptr<TfEditor> editor;
+    if (!v.drawn.tf.is2D()) {
+      const ValueRange r = v.data->valueRange();
+      editor = std::make_unique<TfEditor>(v.drawn.tf, glm::dvec2(r.min, r.max));
+    }
+    s.parked.push_back(std::move(editor));
+  }
+  for (std::size_t i = 0; i < s.parked.size(); ++i)
+    if (s.parked[i]) {
+      s.editor = std::move(s.parked[i]);
+      s.editorVolume = int(i);
+      break;
+    }
+}
+
+// Shows volume i's function in the editor (the current one is parked with its undo history).
+void editVolume(Shown& s, int i) {
+  if (!s.edits || i == s.editorVolume || i < 0 || i >= int(s.parked.size()) || !s.parked[i])
+    return;
+  if (s.editorVolume >= 0) s.parked[std::size_t(s.editorVolume)] = std::move(s.editor);
+  s.editor = std::move(s.parked[std::size_t(i)]);
+  s.editorVolume = i;
+  s.bakedRevision = s.editor->revision();  // its edits were applied while it was shown
+}
+
+// The scene panel's edits into the job drawn; a scene whose meshes become translucent (or all
+// opaque again) moves to the A-buffer renderer (or back), so the window draws what `easel
+// render` draws for the saved session. An edit that cannot be drawn throws easel::Error.
+void applySceneEdits(Shown& s) {
+  const SceneEdits& edits = *s.edits;
+  if (edits.translucent() && s.scene.fused) {
+    auto h = std::make_unique<HybridFrame>();
+    h->loaded = std::move(*s.scene.fused);
+    h->job.fused = h->loaded.job;
+    edits.apply(h->job);
+    h->job.checkSupported();
+    s.scene.hybrid = std::move(h);
+    s.scene.fused.reset();
+    s.fusedRaycaster.reset();
+    s.abuffer = std::make_unique<ABufferRenderer>();
+    return;
+  }
+  if (!edits.translucent() && s.scene.hybrid) {
+    FusedJob job = s.scene.hybrid->job.fused;
+    edits.apply(job);
+    job.checkSupported();
+    auto f = std::make_unique<FusedFrame>(std::move(s.scene.hybrid->loaded));
+    f->job = std::move(job);
+    s.scene.fused = std::move(f);
+    s.scene.hybrid.reset();
+    s.abuffer.reset();
+    s.fusedRaycaster = std::make_unique<FusedRaycaster>();
+    return;
+  }
+  if (s.scene.hybrid) {
+    HybridJob job = s.scene.hybrid->job;
+    edits.apply(job);
+    job.checkSupported();
+    s.scene.hybrid->job = std::move(job);
+  } else {
+    FusedJob job = s.scene.fused->job;
+    edits.apply(job);
+    job.checkSupported();
+    s.scene.fused->job = std::move(job);
+  }
+}
+
 Shown show(ViewerScene scene, int width, int height) {
   Shown s;
   s.scene = std::move(scene);
@@ -162,11 +294,15 @@ Shown show(ViewerScene scene, int width, int height) {
   s.full = s.settings();
   s.full.width = width;
   s.full.height = height;
-  if (Frame* f = s.scene.single.get();
-      f && !f->transferFunction.is2D() && !f->job.vesselShift.field) {
+  if (Frame* f = s.scene.single.get(); f && !f->job.vesselShift.field) {
     const ValueRange r = f->volume->valueRange();
-    s.editor = std::make_unique<TfEditor>(f->transferFunction, glm::dvec2(r.min, r.max));
+    if (f->transferFunction.is2D())
+      s.editor = std::make_unique<TfEditor2D>(f->transferFunction,
+                                              canvasFor(*f->volume, f->transferFunction));
+    else
+      s.editor = std::make_unique<TfEditor>(f->transferFunction, glm::dvec2(r.min, r.max));
   }
+  if (!s.scene.single) startSceneEdits(s);
   return s;
 }
 
@@ -175,6 +311,25 @@ Shown show(ViewerScene scene, int width, int height) {
 // reported (easel::Error).
 bool applyEditor(Shown& shown) {
   if (!shown.editor || shown.editor->revision() == shown.bakedRevision) return false;
+  if (shown.edits) {  // a fused or hybrid scene: the edited volume's function
+    VolumeEdit& v = shown.edits->volumes().at(std::size_t(shown.editorVolume));
+    const FusedVolume kept = v.drawn;
+    try {
+      v.drawn.tf = shown.editor->tf();
+      v.drawn.opacityUnitDistance = v.drawn.tf.opacityUnitDistance;
+      v.drawn.lut = v.drawn.tf.bake(shown.full.tfTableSize);
+      applySceneEdits(shown);
+    } catch (const Error& e) {
+      v.drawn = kept;
+      shown.editor->endDrag();
+      shown.editor->undo();
+      shown.bakedRevision = shown.editor->revision();
+      applySceneEdits(shown);
+      throw Error(std::string("the transfer-function edit was undone: ") + e.what());
+    }
+    shown.bakedRevision = shown.editor->revision();
+    return true;
+  }
   Frame& f = *shown.scene.single;
   auto apply = [&] {
     f.transferFunction = shown.editor->tf();
@@ -206,14 +361,48 @@ void saveSession(const Shown& shown, const Camera& camera, const std::string& pa
     if (entry.atlas.enabled) entry.atlas.deEmphasis = f->job.roi.deEmphasis;
     if (entry.vesselShift.enabled) entry.vesselShift.strength = f->job.vesselShift.strength;
     // An edited function goes into the scene itself (a saved TF file may change later).
-    if (shown.editor && shown.editor->revision() != 0) {
+    if ((shown.editor && shown.editor->revision() != 0) || shown.conditionsEdited) {
       const bool sceneTf = session.transferFunctions.count(entry.transferFunction) > 0;
       const std::string name = sceneTf ? entry.transferFunction : std::string("edited");
-      session.transferFunctions[name] = inlineSpec(shown.editor->tf());
+      session.transferFunctions[name] =
+          inlineSpec(shown.editor ? shown.editor->tf() : f->transferFunction);
       entry.transferFunction = name;
     }
   }
+  if (shown.edits) {
+    shown.edits->writeTo(session);
+    // Each edited function goes into the scene under a name of its own: volumes may share one.
+    for (std::size_t i = 0; i < shown.edits->volumes().size(); ++i) {
+      const TfEditor* editor =
+          int(i) == shown.editorVolume ? shown.editor.get() : shown.parked[i].get();
+      if (!editor || editor->revision() == 0) continue;
+      const int entry = shown.edits->volumes()[i].entry;
+      const std::string name = "edited-volume-" + std::to_string(entry);
+      session.transferFunctions[name] = inlineSpec(editor->tf());
+      session.volumes.at(std::size_t(entry)).transferFunction = name;
+    }
+  }
   saveScene(session, path);
+}
+
+// Saves the shown editor's function to `file` and every other unsaved one beside it
+// (FILE-volume-N.json, N the volume's scene entry); returns the files written.
+std::string saveEditors(Shown& s, const std::string& file) {
+  std::string written;
+  if (s.editor && (s.editor->dirty() || !s.edits)) {
+    s.editor->save(file);
+    written = file;
+  }
+  for (std::size_t i = 0; i < s.parked.size(); ++i) {
+    if (!s.parked[i] || !s.parked[i]->dirty()) continue;
+    const std::filesystem::path f = file;
+    const std::filesystem::path beside =
+        f.parent_path() / (f.stem().string() + "-volume-" +
+                           std::to_string(s.edits->volumes()[i].entry) + f.extension().string());
+    s.parked[i]->save(beside);
+    written += (written.empty() ? "" : ", ") + beside.string();
+  }
+  return written;
 }
 
 // The window's back buffer as shown (frame and panel), rows top first.
@@ -233,6 +422,7 @@ Image readWindow(int width, int height) {
 
 struct Callbacks {
   ViewerInteraction* ui = nullptr;
+  PointerInput* pointer = nullptr;  // the left button's drags: a crop box handle or the camera
   ViewerPanel* panel = nullptr;
   std::string dropped;  // a file dropped on the window, opened by the loop
 };
@@ -244,11 +434,11 @@ void installCallbacks(GLFWwindow* win, Callbacks* callbacks) {
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
     double x = 0, y = 0;
     glfwGetCursorPos(w, &x, &y);
-    if (action == GLFW_PRESS && !(c->panel && c->panel->wantsMouse())) c->ui->press(x, y);
-    if (action == GLFW_RELEASE) c->ui->release();
+    if (action == GLFW_PRESS && !(c->panel && c->panel->wantsMouse())) c->pointer->press(x, y);
+    if (action == GLFW_RELEASE) c->pointer->release();
   });
   glfwSetCursorPosCallback(win, [](GLFWwindow* w, double x, double y) {
-    static_cast<Callbacks*>(glfwGetWindowUserPointer(w))->ui->move(x, y);
+    static_cast<Callbacks*>(glfwGetWindowUserPointer(w))->pointer->move(x, y);
   });
   glfwSetScrollCallback(win, [](GLFWwindow* w, double, double dy) {
     auto* c = static_cast<Callbacks*>(glfwGetWindowUserPointer(w));
@@ -271,17 +461,22 @@ void installCallbacks(GLFWwindow* win, Callbacks* callbacks) {
 void runViewer(const ViewerConfig& config) {
   std::vector<ScriptEvent> events;
   if (!config.script.empty()) events = loadEventScript(config.script);  // before any window
-  ViewerScene first = config.load(config.input, Progress{});
+  const OpenRequest firstRequest{config.input, config.series};
+  ViewerScene first = config.load(firstRequest, Progress{});
   const RenderSettings& s0 = first.hybrid  ? first.hybrid->job.fused.settings
                              : first.fused ? first.fused->job.settings
                                            : first.single->job.settings;
-  auto ctx = gl::createWindowContext(s0.width, s0.height, "Easel - " + config.input, true);
+  auto ctx = gl::createWindowContext(s0.width, s0.height, "Easel - " + firstRequest.label(), true);
   GLFWwindow* win = ctx->window();
   Shown shown = show(std::move(first), s0.width, s0.height);
 
   auto ui = std::make_unique<ViewerInteraction>(shown.camera(), shown.bounds());
+  bool cropHandles = true;  // the crop box's faces are dragged in the view
+  PointerInput pointer(&shown.full.clipping, &cropHandles);
+  pointer.setCamera(ui.get());
   Callbacks callbacks;
   callbacks.ui = ui.get();
+  callbacks.pointer = &pointer;
   installCallbacks(win, &callbacks);
   std::unique_ptr<ViewerPanel> panel;
   if (config.panel) panel = std::make_unique<ViewerPanel>(win);  // after ours: it chains them
@@ -328,8 +523,9 @@ void runViewer(const ViewerConfig& config) {
                   shown.settings().step, lastMs);
     ++frameNumber;
     char title[512];
-    std::snprintf(title, sizeof title, "Easel - %s - %.0f ms (%s)", shown.scene.input.c_str(),
-                  lastMs, quality.current().name().c_str());
+    std::snprintf(title, sizeof title, "Easel - %s - %.0f ms (%s)",
+                  OpenRequest{shown.scene.input, shown.scene.series}.label().c_str(), lastMs,
+                  quality.current().name().c_str());
     glfwSetWindowTitle(win, title);
   };
   auto saveScreenshot = [&](const std::string& path) {
@@ -340,30 +536,30 @@ void runViewer(const ViewerConfig& config) {
     }
     writeImage(image, path);
   };
-  auto startOpen = [&](const std::string& input) {
-    if (loader.start(input)) waitLoad = true;
+  auto startOpen = [&](const OpenRequest& request) {
+    if (loader.start(request)) waitLoad = true;
   };
   // What the unsaved-changes prompt holds back until it is answered: opening `input`, or
   // closing the window. Nothing is discarded without an answer.
   struct Pending {
     bool active = false, close = false;
-    std::string input;
+    OpenRequest input;
   } pending;
   bool closeConfirmed = false;
   // Without a panel only a script still running can answer: otherwise nobody could.
   auto unsaved = [&] {
-    if (!shown.editor || !shown.editor->dirty()) return false;
+    if (!shown.dirtyEditor()) return false;
     if (panel || !player.done()) return true;
     std::fprintf(stderr,
                  "easel: unsaved transfer-function changes: discarded (no panel to ask in)\n");
     return false;
   };
-  auto open = [&](const std::string& input) {
+  auto open = [&](const OpenRequest& input) {
     if (!waitLoad && !loader.busy() && unsaved()) {
       if (pending.active) return;  // one question at a time
       pending = {true, false, input};
       std::fprintf(stderr, "easel: unsaved transfer-function changes: asking before opening %s\n",
-                   input.c_str());
+                   input.label().c_str());
       return;
     }
     startOpen(input);
@@ -376,7 +572,7 @@ void runViewer(const ViewerConfig& config) {
     }
     const Pending p = pending;
     pending = {};
-    const std::string what = p.close ? "closing the window" : "opening " + p.input;
+    const std::string what = p.close ? "closing the window" : "opening " + p.input.label();
     if (button == "cancel") {
       std::fprintf(stderr, "easel: unsaved transfer-function changes: kept (%s cancelled)\n",
                    what.c_str());
@@ -386,9 +582,9 @@ void runViewer(const ViewerConfig& config) {
       if (file.empty()) file = shown.editor->lastFile();
       try {
         if (file.empty()) throw Error("no file to save the transfer function to");
-        shown.editor->save(file);
+        const std::string written = saveEditors(shown, file);
         std::fprintf(stderr, "easel: unsaved transfer-function changes: saved to %s\n",
-                     file.c_str());
+                     written.c_str());
       } catch (const Error& e) {
         files.error = std::string("Could not save the transfer function: ") + e.what();
         std::fprintf(stderr,
@@ -408,6 +604,10 @@ void runViewer(const ViewerConfig& config) {
   // The editor's script events other than drags (tf_add, tf, answer).
   auto editorEvent = [&](const ScriptEvent& e) {
     if (e.type == ScriptEvent::Type::Answer) return answer(e.text, e.file);
+    if (e.type == ScriptEvent::Type::Tf && e.text == "show") {
+      if (panel) panel->openTfEditor();
+      return;
+    }
     if (!shown.editor) {
       std::fprintf(stderr, "easel: error: %s: %s\n", e.where.c_str(), kNoEditor);
       return;
@@ -417,7 +617,13 @@ void runViewer(const ViewerConfig& config) {
       if (e.type == ScriptEvent::Type::TfAdd) {
         WidgetShape shape = WidgetShape::Gaussian;
         shapeFromName(e.text, &shape);
-        ed.addWidget(shape, e.value, e.to.y);
+        if (auto* ed2 = dynamic_cast<TfEditor2D*>(&ed))
+          ed2->addWidget(shape, e.value, e.from.y, e.to.y);
+        else if (isShape2D(shape))
+          throw Error(std::string("a ") + shapeName(shape) +
+                      " is a 2D widget; this scene's function is 1D");
+        else
+          ed.addWidget(shape, e.value, e.to.y);
       } else if (e.text == "undo") {
         ed.undo();
       } else if (e.text == "redo") {
@@ -427,11 +633,154 @@ void runViewer(const ViewerConfig& config) {
         std::fprintf(stderr, "easel: transfer function saved to %s\n", e.file.c_str());
       } else if (e.text == "load") {
         ed.load(e.file);
+      } else if (e.text == "add_point") {
+        ed.addPoint(e.widget, e.value);
+      } else if (e.text == "remove_point") {
+        ed.removePoint(e.widget, e.point);
+      } else if (e.text == "combine") {
+        CombineRule rule = CombineRule::MaxOpacity;
+        combineRuleFromName(e.mode.value_or(""), &rule);
+        ed.setCombineRule(rule);
       }
     } catch (const Error& err) {
       files.error = err.what();
       std::fprintf(stderr, "easel: error: %s: %s\n", e.where.c_str(), err.what());
     }
+  };
+  // Applies the scene panel's (or a script's) edits; one that cannot be drawn is taken back.
+  auto sceneEdited = [&] {
+    try {
+      applySceneEdits(shown);
+      shown.applied = *shown.edits;
+      redraw = true;
+    } catch (const Error& e) {
+      *shown.edits = shown.applied;
+      for (VolumeEdit& v : shown.edits->volumes()) shown.edits->place(v);
+      files.error = std::string("The scene edit was undone: ") + e.what();
+      std::fprintf(stderr, "easel: error: the scene edit was undone: %s\n", e.what());
+    }
+  };
+  // New spatial conditions: an edit of the function (through the editor, so undo takes it back,
+  // or of the frame's function where the scene has no editor).
+  auto setConditions = [&](const SpatialConditions& c) {
+    try {
+      if (shown.editor) {
+        shown.editor->setConditions(c);
+      } else {
+        Frame& f = *shown.scene.single;
+        const SpatialConditions kept = f.transferFunction.conditions;
+        try {
+          setSpatialConditions(f, c);
+        } catch (const Error&) {
+          setSpatialConditions(f, kept);
+          throw;
+        }
+        shown.conditionsEdited = true;
+        redraw = true;
+      }
+    } catch (const Error& e) {
+      files.error = std::string("The spatial conditions were not applied: ") + e.what();
+      std::fprintf(stderr, "easel: error: the spatial conditions were not applied: %s\n",
+                   e.what());
+    }
+  };
+  // Boundary-aware reconstruction switched on or off in shown.full: its features follow.
+  auto reconstruct = [&] {
+    Frame& f = *shown.scene.single;
+    try {
+      f.job.settings = quality.apply(shown.full);
+      updateBoundaryAware(f);
+      f.job.checkSupported();
+    } catch (const Error& e) {
+      shown.full.reconstruction = Reconstruction::Standard;
+      f.job.settings = quality.apply(shown.full);
+      updateBoundaryAware(f);
+      files.error = std::string("Boundary-aware reconstruction is off: ") + e.what();
+      std::fprintf(stderr, "easel: error: boundary-aware reconstruction is off: %s\n", e.what());
+    }
+    redraw = true;
+  };
+  // The clipping section's script events: a cut the renderers refuse is reported, not drawn.
+  auto clipEvent = [&](const ScriptEvent& e) {
+    Clipping next = shown.full.clipping;
+    if (e.type == ScriptEvent::Type::CropBox) {
+      if (e.off)
+        next.cropBox.reset();
+      else
+        next.cropBox = CropBox{e.a, e.b};
+    } else if (e.off) {
+      next.planes.clear();
+    } else {
+      next.planes.push_back({e.a, e.b});
+    }
+    if (const std::string why = next.problem(); !why.empty()) {
+      files.error = "The cut was not applied: " + why;
+      std::fprintf(stderr, "easel: error: %s: the cut was not applied: %s\n", e.where.c_str(),
+                   why.c_str());
+      return;
+    }
+    shown.full.clipping = next;
+    redraw = true;
+  };
+  // The reconstruction and conditions section's script events.
+  auto featureEvent = [&](const ScriptEvent& e) {
+    if (!shown.scene.single) {
+      std::fprintf(stderr, "easel: error: %s: reconstruction and conditions are controls of "
+                   "single-volume scenes\n", e.where.c_str());
+      return;
+    }
+    if (e.type == ScriptEvent::Type::Reconstruction) {
+      shown.full.reconstruction = *reconstructionFromName(*e.mode);
+      if (e.sigma) shown.full.boundaryAware.sigma = *e.sigma;
+      reconstruct();
+      return;
+    }
+    const TransferFunction& tf = shown.scene.single->transferFunction;
+    SpatialConditions base = tf.conditions;
+    if (e.contextOpacity) base.minOpacity = *e.contextOpacity;
+    if (e.rampWidth) base.rampWidth = *e.rampWidth;
+    if (e.mode) deEmphasisFromName(*e.mode, &base.mode);
+    std::string lines;
+    for (const std::string& r : e.rules) lines += r + "\n";
+    try {
+      setConditions(parseConditionLines(lines, tf.labels(), base));
+    } catch (const Error& err) {
+      files.error = err.what();
+      std::fprintf(stderr, "easel: error: %s: %s\n", e.where.c_str(), err.what());
+    }
+  };
+  // The scene panel's script events (volume, mesh).
+  auto sceneEvent = [&](const ScriptEvent& e) {
+    const bool volume = e.type == ScriptEvent::Type::Volume;
+    const std::size_t count = !shown.edits ? 0
+                              : volume     ? shown.edits->volumes().size()
+                                           : shown.edits->meshes().size();
+    if (std::size_t(e.index) >= count) {
+      std::fprintf(stderr, "easel: error: %s: the scene has %zu %s%s (scene panels are for fused "
+                   "and hybrid scenes)\n", e.where.c_str(), count, volume ? "volume" : "mesh",
+                   count == 1 ? "" : volume ? "s" : "es");
+      return;
+    }
+    if (volume) {
+      VolumeEdit& v = shown.edits->volumes()[std::size_t(e.index)];
+      if (e.visible) v.visible = *e.visible;
+      if (e.weight) v.drawn.weight = *e.weight;
+      if (e.translate) v.placement.translate = *e.translate;
+      if (e.rotate) v.placement.rotate = *e.rotate;
+      shown.edits->place(v);
+      if (e.edit) editVolume(shown, e.index);
+    } else {
+      MeshEdit& m = shown.edits->meshes()[std::size_t(e.index)];
+      if (e.visible) m.visible = *e.visible;
+      if (e.color) {
+        m.colour = glm::dvec3(*e.color);
+        m.opacity = e.color->a;
+      }
+      if (e.translate) m.placement.translate = *e.translate;
+      if (e.rotate) m.placement.rotate = *e.rotate;
+      shown.edits->place(m);
+    }
+    sceneEdited();
   };
   auto rebake = [&] {
     try {
@@ -457,13 +806,16 @@ void runViewer(const ViewerConfig& config) {
     }
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(win, &fw, &fh);
+    int ww = 0, wh = 0;
+    glfwGetWindowSize(win, &ww, &wh);
+    pointer.setWindow(ww, wh, shown.bounds());
     if (fw > 0 && fh > 0 && (fw != shown.full.width || fh != shown.full.height)) {
       shown.full.width = fw;
       shown.full.height = fh;
       redraw = true;
     }
     if (!callbacks.dropped.empty()) {
-      open(callbacks.dropped);
+      open(OpenRequest{callbacks.dropped, ""});
       callbacks.dropped.clear();
     }
     ViewerScene loaded;
@@ -471,29 +823,39 @@ void runViewer(const ViewerConfig& config) {
     if (loader.take(loaded, error)) {
       waitLoad = false;
       if (error.empty()) {
-        const std::string input = loaded.input;
+        const OpenRequest opened{loaded.input, loaded.series};
         shown = show(std::move(loaded), shown.full.width, shown.full.height);
         ui = std::make_unique<ViewerInteraction>(shown.camera(), shown.bounds());
         callbacks.ui = ui.get();
+        pointer.setCamera(ui.get());
         quality = ProgressiveQuality(quality.targetMs());
         redraw = true;
-        if (const std::string w = recent.add(input); !w.empty())
+        std::fprintf(stderr, "easel: opened %s\n", opened.label().c_str());
+        if (const std::string w = recent.add(opened); !w.empty())
           std::fprintf(stderr, "easel: warning: recent files not saved: %s\n", w.c_str());
       } else if (error != "cancelled") {
-        files.error = "Could not open " + loader.input() + ":\n" + error;
+        const std::string what = loader.request().label();
+        files.error = "Could not open " + what + ":\n" + error;
         std::fprintf(stderr, "easel: error: could not open %s: %s (the current scene is kept)\n",
-                     loader.input().c_str(), error.c_str());
+                     what.c_str(), error.c_str());
       }
     }
     // "idle" holds the script until the ladder is back at full quality, "open" until the load
     // has finished.
     if (wantIdle && quality.full() && !redraw) wantIdle = false;
     const bool holding = (wantIdle && !quality.full()) || waitLoad || loader.busy();
-    if (const ScriptEvent* e = holding ? nullptr : player.step(*ui, quality, shown.editor.get())) {
+    if (const ScriptEvent* e = holding ? nullptr : player.step(*ui, pointer, quality, shown.editor.get())) {
       if (e->type == ScriptEvent::Type::Idle) wantIdle = true;
       if (e->type == ScriptEvent::Type::Screenshot) saveScreenshot(e->text);
-      if (e->type == ScriptEvent::Type::Open) open(e->text);
+      if (e->type == ScriptEvent::Type::Open) open(OpenRequest{e->text, e->series});
       if (e->type == ScriptEvent::Type::WindowScreenshot) windowShot = e->text;
+      if (e->type == ScriptEvent::Type::Volume || e->type == ScriptEvent::Type::Mesh)
+        sceneEvent(*e);
+      if (e->type == ScriptEvent::Type::CropBox || e->type == ScriptEvent::Type::ClipPlane)
+        clipEvent(*e);
+      if (e->type == ScriptEvent::Type::Conditions ||
+          e->type == ScriptEvent::Type::Reconstruction)
+        featureEvent(*e);
       if (e->type == ScriptEvent::Type::TfAdd || e->type == ScriptEvent::Type::Tf ||
           e->type == ScriptEvent::Type::Answer)
         editorEvent(*e);
@@ -505,7 +867,8 @@ void runViewer(const ViewerConfig& config) {
       }
     }
     rebake();
-    const bool interacting = ui->takeChanged() || ui->dragging();
+    const bool interacting =
+        ui->takeChanged() || ui->dragging() || pointer.takeBoxChanged() || pointer.grabbed() >= 0;
     if (redraw || interacting) {
       if (interacting && frameNumber > 0) quality.interacting(lastMs);
       render();
@@ -523,17 +886,30 @@ void runViewer(const ViewerConfig& config) {
       files.loading = loader.busy();
       files.fraction = loader.fraction();
       files.stage = loader.stage();
-      files.loadingInput = loader.input();
+      files.loadingInput = loader.request().label();
       files.unsavedPrompt = !pending.active ? ""
                             : pending.close ? "closing the window"
-                                            : "opening " + pending.input;
+                                            : "opening " + pending.input.label();
       ABufferControls abuffer{&shown.abufferOptions, &shown.abufferStats};
-      TfEditorControls tf{shown.editor.get(),
-                          shown.scene.single ? shown.scene.single->volume.get() : nullptr,
-                          kNoEditor};
+      const Volume* edited = shown.scene.single ? shown.scene.single->volume.get()
+                             : shown.editorVolume >= 0
+                                 ? shown.edits->volumes()[std::size_t(shown.editorVolume)].data
+                                 : nullptr;
+      TfEditorControls tf{shown.editor.get(), edited, kNoEditor};
+      SceneControls sceneControls{shown.edits.get(), shown.editorVolume};
+      ClipControls clipControls{&shown.full.clipping, shown.bounds(), &cropHandles};
+      FeatureControls featureControls{
+          &shown.full, shown.scene.single ? &shown.scene.single->transferFunction : nullptr};
       const PanelActions a =
           panel->draw(lastMs, quality, shown.scene.single ? &shown.scene.single->job : nullptr,
-                      files, ui->camera(), shown.scene.hybrid ? &abuffer : nullptr, &tf);
+                      files, ui->camera(), shown.scene.hybrid ? &abuffer : nullptr, &tf,
+                      shown.edits ? &sceneControls : nullptr,
+                      shown.scene.single ? &featureControls : nullptr, &clipControls,
+                      pointer.grabbed());
+      if (a.conditions) setConditions(*a.conditions);
+      if (a.reconstructionChanged) reconstruct();
+      if (a.editVolume >= 0) editVolume(shown, a.editVolume);
+      if (a.sceneChanged) sceneEdited();
       if (!a.tfError.empty()) {
         files.error = a.tfError;
         std::fprintf(stderr, "easel: error: %s\n", a.tfError.c_str());

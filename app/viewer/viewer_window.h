@@ -12,6 +12,7 @@ namespace easel {
 
 struct ViewerConfig {
   std::string input = "phantom:torso";
+  std::string series;      // the input folder's DICOM series to open (empty: most slices)
   std::string screenshot;  // written on exit: the rendered image at full quality, no panel
   std::string script;      // app/viewer/event_script.h
   std::string saveScene;   // on exit: the session as a scene `easel render` reproduces
@@ -20,7 +21,7 @@ struct ViewerConfig {
   bool panel = true;
   double targetMs = 50.0;
   std::string recentFile;  // empty: RecentFiles::defaultFile()
-  SceneLoadFunction load;  // input -> what to draw (the CLI applies its options there)
+  SceneLoadFunction load;  // request -> what to draw (the CLI applies its options there)
 };
 
 // Throws easel::Error for what makes opening the first input or the script fail.

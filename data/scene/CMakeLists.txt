@@ -8,4 +8,5 @@ target_sources(easel_data PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/scene_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/vessel_settings.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/atlas_settings.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/clipping.cpp
 )

@@ -54,6 +54,8 @@ void compareRender(Differ& d, const RenderSettings& a, const RenderSettings& b) 
     std::pair(y.validityLow, y.validityHigh));
   d("render.background", a.background, b.background);
   d("render.early_termination", a.earlyTermination, b.earlyTermination);
+  d("render.crop_box", a.clipping.cropBox, b.clipping.cropBox);
+  d("render.clip_planes", a.clipping.planes, b.clipping.planes);
 }
 }  // namespace
 

@@ -20,6 +20,7 @@
 #include "data/phantom/phantom_options.h"
 #include "data/scene/reconstruction.h"
 #include "data/scene/atlas_settings.h"
+#include "data/scene/clipping.h"
 #include "data/scene/vessel_settings.h"
 
 namespace easel {
@@ -80,6 +81,8 @@ struct RenderSettings {
   // Stop a ray when its opacity reaches this (1: never). 1 - 1/255: what is left behind cannot
   // change an 8-bit pixel by more than one level (VTK uses the same threshold).
   double earlyTermination = 1.0 - 1.0 / 255.0;
+  // "crop_box", "clip_planes": what of the volumes is cut away (docs/clipping.md).
+  Clipping clipping;
 };
 
 // A transfer function as a scene gives it: inline, as a TF document (tf/tf_file.h, with widgets,
@@ -140,6 +143,7 @@ struct MeshEntry {
   std::string file;       // a surface mesh, streamlines (.trx, .vtk lines) or a label volume
   glm::dmat4 transform{1.0};
   glm::dvec4 color{1.0, 1.0, 1.0, 1.0};  // alpha < 1: translucent, drawn through the A-buffer
+  bool visible = true;                   // hidden meshes are not loaded or drawn
   // "tube": streamlines are drawn as tubes of this radius (mm) and this many sides.
   double tubeRadius = 0.5;
   int tubeSides = 8;

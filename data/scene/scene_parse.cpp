@@ -76,6 +76,8 @@ class Reader : private JsonFields {
   Camera camera(const Json& j, const std::string& pointer) const;
   RenderSettings render(const Json& j, const std::string& pointer) const;
   BoundaryAwareSettings boundaryAware(const Json& j, const std::string& pointer) const;
+  CropBox cropBox(const Json& j, const std::string& pointer) const;
+  std::vector<ClipPlane> clipPlanes(const Json& j, const std::string& pointer) const;
   VesselShiftSettings vesselShift(const Json& j, const std::string& pointer) const;
   AtlasRoiSettings atlas(const Json& j, const std::string& pointer) const;
   VesselTuning vesselTuning(const Json& j, const std::string& pointer) const;
@@ -222,7 +224,7 @@ VolumeEntry Reader::volume(const Json& j, const std::string& pointer) const {
 }
 
 MeshEntry Reader::mesh(const Json& j, const std::string& pointer) const {
-  checkKeys(j, pointer, {"file", "transform", "color", "tube", "labels", "smoothing"});
+  checkKeys(j, pointer, {"file", "transform", "color", "visible", "tube", "labels", "smoothing"});
   MeshEntry m;
   m.where = where(pointer);
   const Json* file = member(j, "file");
@@ -230,6 +232,7 @@ MeshEntry Reader::mesh(const Json& j, const std::string& pointer) const {
   m.file = path(*file, at(pointer, "file"));
   if (const Json* t = member(j, "transform")) m.transform = transform(*t, at(pointer, "transform"));
   if (const Json* c = member(j, "color")) m.color = rgba(*c, at(pointer, "color"));
+  if (const Json* b = member(j, "visible")) m.visible = boolean(*b, at(pointer, "visible"));
   if (const Json* t = member(j, "tube")) {
     const std::string p = at(pointer, "tube");
     checkKeys(*t, p, {"radius", "sides"});
@@ -309,7 +312,7 @@ RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
             {"size", "step", "kernel", "shading", "empty_space_skipping", "skip_block",
              "opacity_correction", "tf_evaluation", "tf_table_size", "classification",
              "preintegration_size", "reconstruction", "boundary_aware", "background",
-             "early_termination", "channel_layout"});
+             "early_termination", "channel_layout", "crop_box", "clip_planes"});
   RenderSettings r;
   if (const Json* s = member(j, "size")) {
     const std::string p = at(pointer, "size");
@@ -351,7 +354,47 @@ RenderSettings Reader::render(const Json& j, const std::string& pointer) const {
   if (const Json* s = member(j, "background")) r.background = rgba(*s, at(pointer, "background"));
   if (const Json* s = member(j, "early_termination"))
     r.earlyTermination = number(*s, at(pointer, "early_termination"), {0.0, 1.0, true});
+  if (const Json* c = member(j, "crop_box")) r.clipping.cropBox = cropBox(*c, at(pointer, "crop_box"));
+  if (const Json* c = member(j, "clip_planes"))
+    r.clipping.planes = clipPlanes(*c, at(pointer, "clip_planes"));
   return r;
+}
+
+CropBox Reader::cropBox(const Json& j, const std::string& pointer) const {
+  expectObject(j, pointer);
+  checkKeys(j, pointer, {"min", "max"});
+  const Json* lo = member(j, "min");
+  const Json* hi = member(j, "max");
+  if (!lo || !hi) fail(pointer, "needs 'min' and 'max': opposite corners [x, y, z] in world mm");
+  CropBox b{vec3(*lo, at(pointer, "min")), vec3(*hi, at(pointer, "max"))};
+  for (int a = 0; a < 3; ++a)
+    if (b.min[a] > b.max[a])
+      fail(pointer, "min[" + std::to_string(a) + "] = " + formatNumber(b.min[a]) + " > max[" +
+                        std::to_string(a) + "] = " + formatNumber(b.max[a]) +
+                        " (min is the corner with the smallest coordinates)");
+  return b;
+}
+
+std::vector<ClipPlane> Reader::clipPlanes(const Json& j, const std::string& pointer) const {
+  if (!j.is_array()) fail(pointer, "expected an array of {\"point\", \"normal\"}, got " + describeJson(j));
+  if (j.size() > std::size_t(kMaxClipPlanes))
+    fail(pointer, std::to_string(j.size()) + " planes, at most " + std::to_string(kMaxClipPlanes) +
+                      " are supported");
+  std::vector<ClipPlane> planes;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string p = JsonLocator::child(pointer, i);
+    expectObject(j[i], p);
+    checkKeys(j[i], p, {"point", "normal"});
+    const Json* point = member(j[i], "point");
+    const Json* normal = member(j[i], "normal");
+    if (!point || !normal)
+      fail(p, "needs 'point' and 'normal' (world mm; the normal points to the part that is kept)");
+    ClipPlane c{vec3(*point, at(p, "point")), vec3(*normal, at(p, "normal"))};
+    if (!(glm::length(c.normal) > 0.0))
+      fail(at(p, "normal"), "the normal has zero length (it points to the part that is kept)");
+    planes.push_back(c);
+  }
+  return planes;
 }
 
 BoundaryAwareSettings Reader::boundaryAware(const Json& j, const std::string& pointer) const {

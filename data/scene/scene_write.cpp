@@ -161,6 +161,7 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
       e["file"] = relativePath(m.file, baseDir, absolutize);
       if (!isIdentity(m.transform)) e["transform"] = matrix(m.transform);
       e["color"] = vec(m.color);
+      if (!m.visible) e["visible"] = false;
       if (m.tubeRadius != MeshEntry().tubeRadius || m.tubeSides != MeshEntry().tubeSides)
         e["tube"] = {{"radius", m.tubeRadius}, {"sides", m.tubeSides}};
       if (!m.labels.empty()) e["labels"] = m.labels;
@@ -215,6 +216,14 @@ Json toJson(const Scene& s, const fs::path& baseDir, bool absolutize) {
                          {"validity", Json::array({b.validityLow, b.validityHigh})}};
   e["background"] = vec(r.background);
   e["early_termination"] = r.earlyTermination;
+  if (r.clipping.cropBox)
+    e["crop_box"] = {{"min", vec(r.clipping.cropBox->min)}, {"max", vec(r.clipping.cropBox->max)}};
+  if (!r.clipping.planes.empty()) {
+    Json planes = Json::array();
+    for (const ClipPlane& p : r.clipping.planes)
+      planes.push_back({{"point", vec(p.point)}, {"normal", vec(p.normal)}});
+    e["clip_planes"] = planes;
+  }
   j["render"] = e;
   if (!s.output.empty()) j["output"] = s.output;
   return j;

@@ -55,14 +55,19 @@ RayResult resolve(const HybridJob& job, const FusedSampling& prep,
     if (spans[v].hit() && spans[v].t0 < 0.0 && spans[v].t1 >= 0.0) active |= 1u << v;
   }
 
+  // The cut keeps [keep.t0, keep.t1] of every interval's samples; meshes are not cut.
+  const ClipInterval keep =
+      clipInterval(job.fused.settings.clipping, ray.origin, ray.dir, 0.0,
+                   std::numeric_limits<double>::infinity());
   // Samples k * dt from tFrom on while below tTo (or up to it, inclusive); true once the walk
   // terminates early.
   auto sample = [&](double tFrom, double tTo, bool inclusive) {
     if (!active) return false;
     const double dt = prep.dt;
-    for (std::int64_t k = firstSampleAtOrAfter(tFrom, dt);; ++k) {
+    for (std::int64_t k = firstSampleAtOrAfter(std::max(tFrom, keep.t0), dt);; ++k) {
       const double t = double(k) * dt;
       if (inclusive ? !(t <= tTo) : !(t < tTo)) break;
+      if (t > keep.t1) break;
       ++r.samples;
       FusedSample s;
       if (!mixVolumesAt(job.fused, prep, ray.origin + ray.dir * t, ray.dir, active, &s)) continue;

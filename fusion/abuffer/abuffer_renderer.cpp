@@ -7,6 +7,7 @@
 #include "fusion/abuffer/depth_complexity.h"
 #include "fusion/render/fused_params.h"
 #include "renderer/gl/context.h"
+#include "renderer/raycast/clip_params.h"
 
 namespace easel {
 
@@ -76,6 +77,7 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
   const ShadingParams& sp = job.fused.shadingParams;
   p.shadingCoeffs = glm::vec4(sp.ambient, sp.diffuse, sp.specular, sp.shininess);
   p.imageSize = glm::ivec4(s.width, s.height, 0, n);
+  setClipParams(s.clipping, p);
   glNamedBufferSubData(params_.id(), 0, sizeof p, &p);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
 
@@ -124,6 +126,8 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
     key.kernel = s.kernel;
     key.shading = s.shading;
     key.opacityPerSample = s.opacityCorrection == OpacityCorrection::PerSample;
+    key.clipBox = s.clipping.cropBox.has_value();
+    key.clipPlanes = int(s.clipping.planes.size());
     const gl::Program& prog = programs_.get(key);
     glUseProgram(prog.id());
     const GLuint id = prog.id();

@@ -6,7 +6,7 @@ namespace easel {
 
 bool needsABuffer(const Scene& scene) {
   return std::any_of(scene.meshes.begin(), scene.meshes.end(),
-                     [](const MeshEntry& m) { return m.color.a < 1.0; });
+                     [](const MeshEntry& m) { return m.visible && m.color.a < 1.0; });
 }
 
 HybridFrame prepareHybridFrame(const Scene& scene) {

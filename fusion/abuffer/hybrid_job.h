@@ -20,6 +20,8 @@
 //    t's are out of order leave an empty interval); a mesh fragment then composites its colour
 //    shadeMesh(rgb, face normal, ray) with its opacity; front to back, premultiplied; the walk
 //    stops once alpha >= earlyTermination;
+//  - the scene's crop box and clip planes (settings.clipping, docs/clipping.md) keep the
+//    volume samples in one interval of t per ray; fragments (meshes and proxies) are not cut;
 //  - volumes still active after the last fragment (an exit dropped by a truncating method) are
 //    sampled to the end of their boxes;
 //  - depth: the first t (sample or fragment) at which alpha reaches 0.5.

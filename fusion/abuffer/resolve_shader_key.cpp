@@ -1,5 +1,7 @@
 #include "fusion/abuffer/resolve_shader_key.h"
 
+#include "renderer/raycast/clip_params.h"
+
 namespace easel {
 
 std::map<std::string, std::string> ResolveShaderKey::defines() const {
@@ -23,6 +25,7 @@ std::map<std::string, std::string> ResolveShaderKey::defines() const {
   }
   if (shading) d["SHADING"] = "1";
   if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
+  addClipDefines(clipBox, clipPlanes, d);
   return d;
 }
 
@@ -32,6 +35,7 @@ std::string ResolveShaderKey::name() const {
   n += "-" + std::to_string(volumes) + "v-" + kernelName(kernel);
   if (shading) n += "-shaded";
   if (opacityPerSample) n += "-per-sample";
+  n += clipName(clipBox, clipPlanes);
   return n;
 }
 

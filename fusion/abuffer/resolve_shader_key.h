@@ -20,10 +20,15 @@ struct ResolveShaderKey {
   Kernel kernel = Kernel::Trilinear;
   bool shading = false;
   bool opacityPerSample = false;
+  bool clipBox = false;  // clipping of the volumes (data/scene/clipping.h): box, plane count
+  int clipPlanes = 0;
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "abuffer-a16", "abuffer-peel8-2v-trilinear-shaded"
-  auto tie() const { return std::tie(arraySize, peel, volumes, kernel, shading, opacityPerSample); }
+  auto tie() const {
+    return std::tie(arraySize, peel, volumes, kernel, shading, opacityPerSample, clipBox,
+                    clipPlanes);
+  }
 };
 
 inline bool operator<(const ResolveShaderKey& a, const ResolveShaderKey& b) {

@@ -14,7 +14,8 @@ namespace easel {
 bool needsFusion(const Scene& scene) {
   const auto visible = std::count_if(scene.volumes.begin(), scene.volumes.end(),
                                      [](const VolumeEntry& v) { return v.visible; });
-  return visible > 1 || !scene.meshes.empty();
+  return visible > 1 || std::any_of(scene.meshes.begin(), scene.meshes.end(),
+                                    [](const MeshEntry& m) { return m.visible; });
 }
 
 Bounds fusedWorldBounds(const FusedJob& job) {
@@ -68,12 +69,13 @@ FusedFrame loadFusedScene(const Scene& scene, std::vector<double>* meshOpacities
           selectChannels(*f.volumes.back(), drawnChannels(e, *f.volumes.back(), tf));
     setTransferFunction(f.job, int(f.job.volumes.size()) - 1, tf);
   }
-  if (f.job.volumes.empty() && (!meshOpacities || scene.meshes.empty()))
+  if (f.job.volumes.empty() && (!meshOpacities || !needsFusion(scene)))
     throw Error(scene.path +
                 ": every volume of the scene is hidden (\"visible\": false); "
                 "nothing to render");
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     const MeshEntry& e = scene.meshes[i];
+    if (!e.visible) continue;
     const std::string where = e.where.empty() ? "meshes[" + std::to_string(i) + "]" : e.where;
     if (e.color.a < 1.0 && !meshOpacities)
       throw Error(where + ": the mesh is translucent (colour alpha " + std::to_string(e.color.a) +

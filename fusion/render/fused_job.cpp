@@ -63,6 +63,7 @@ void FusedJob::checkVolumesAndSettings() const {
                 "\" is single-volume only (use reconstruction \"standard\" or render the volume "
                 "alone)");
   if (!(s.step > 0.0)) throw Error("render step must be positive");
+  s.clipping.validate("render settings");
   for (const FusedVolume& v : volumes) {
     if (!v.volume) throw Error(v.name + ": no volume loaded");
     if (v.tf.is2D())

@@ -12,6 +12,8 @@
 //  - co-located samples combine as stacked absorbers: A = 1 - prod_i (1 - a_i), and colour as
 //    the opacity-weighted mean C = sum_i a_i c_i / sum_i a_i. The rule does not depend on the
 //    volumes' order, and a single volume renders exactly as it would alone;
+//  - settings.clipping (docs/clipping.md) keeps one interval of t per ray: each BSP region's
+//    segment (and the references' span) is intersected with it; meshes are not cut;
 //  - a sample belongs to a volume when it lies inside the volume's box [-0.5, dims - 0.5] in
 //    index space; a non-finite reconstruction drops that volume from the sample only;
 //  - opaque meshes end every ray at their nearest surface (ray parameter t_mesh): samples with

@@ -18,8 +18,11 @@ struct alignas(16) FusedParams {
   glm::vec4 shadingCoeffs;
   glm::ivec4 imageSize;     // width, height, region count, volume count
   glm::ivec4 tiles;         // tile size (pixels), tiles across, tiles down
+  glm::vec4 clipBoxMin;     // clipping: crop box corners, world mm
+  glm::vec4 clipBoxMax;
+  glm::vec4 clipPlanes[4];  // normal, dot(normal, point)
 };
-static_assert(sizeof(FusedParams) == 9 * 16, "std140 layout of FusedParams");
+static_assert(sizeof(FusedParams) == 15 * 16, "std140 layout of FusedParams");
 
 struct alignas(16) FusedVolumeRecord {
   glm::mat4 worldToIndex;

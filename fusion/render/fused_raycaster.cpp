@@ -9,6 +9,7 @@
 #include "fusion/render/fused_params.h"
 #include "fusion/render/region_tiles.h"
 #include "renderer/gl/context.h"
+#include "renderer/raycast/clip_params.h"
 #include "renderer/raycast/skip_grid.h"
 
 namespace easel {
@@ -152,6 +153,7 @@ Image FusedRaycaster::render(const FusedJob& job, FusedStats* stats, FusionMode 
   p.shadingCoeffs = glm::vec4(sp.ambient, sp.diffuse, sp.specular, sp.shininess);
   p.imageSize = glm::ivec4(s.width, s.height, int(regions.size()), n);
   p.tiles = glm::ivec4(tiles.tileSize, tiles.tilesX, tiles.tilesY, 0);
+  setClipParams(s.clipping, p);
   glNamedBufferSubData(params_.id(), 0, sizeof(p), &p);
 
   glUseProgram(prog.id());

@@ -32,6 +32,10 @@ RayResult trace(const FusedJob& job, const FusedSampling& prep, const Ray& ray) 
     t0 = std::min(t0, s.t0);
     t1 = std::max(t1, s.t1);
   }
+  if (job.settings.clipping.active() && t1 >= t0) {
+    const ClipInterval c = clipInterval(job.settings.clipping, ray.origin, ray.dir, t0, t1);
+    t0 = c.t0, t1 = c.t1;
+  }
   glm::dvec3 colour(0.0);
   double alpha = 0.0;
   if (t1 >= t0) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "data/error.h"
+#include "renderer/raycast/clip_params.h"
 
 namespace easel {
 
@@ -22,6 +23,7 @@ std::map<std::string, std::string> FusedShaderKey::defines() const {
   if (shading) d["SHADING"] = "1";
   if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
   if (meshes) d["MESH_DEPTH"] = "1";
+  addClipDefines(clipBox, clipPlanes, d);
   return d;
 }
 
@@ -37,6 +39,7 @@ std::string FusedShaderKey::name() const {
   if (shading) n += "-shaded";
   if (opacityPerSample) n += "-persample";
   if (meshes) n += "-meshes";
+  n += clipName(clipBox, clipPlanes);
   return n;
 }
 
@@ -54,6 +57,8 @@ FusedShaderKey fusedShaderKey(const RenderSettings& s, int volumes, bool meshes,
   k.shading = s.shading;
   k.opacityPerSample = s.opacityCorrection == OpacityCorrection::PerSample;
   k.meshes = meshes;
+  k.clipBox = s.clipping.cropBox.has_value();
+  k.clipPlanes = int(s.clipping.planes.size());
   std::map<std::uint32_t, double> share;
   for (std::size_t i = 0; i < regionMasks.size(); ++i) share[regionMasks[i]] += regionShares[i];
   std::vector<std::pair<double, std::uint32_t>> order;

@@ -30,12 +30,14 @@ struct FusedShaderKey {
   bool shading = false;
   bool opacityPerSample = false;
   bool meshes = false;
+  bool clipBox = false;  // clipping (data/scene/clipping.h): a crop box, this many planes
+  int clipPlanes = 0;
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "fused-trilinear-3v-m1.3.2-shaded"
   auto tie() const {
     return std::tie(volumes, combos, generic, bruteForce, kernel, shading, opacityPerSample,
-                    meshes);
+                    meshes, clipBox, clipPlanes);
   }
 };
 

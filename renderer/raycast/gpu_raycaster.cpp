@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include "data/error.h"
+#include "renderer/raycast/clip_params.h"
 #include "renderer/raycast/raycast_params.h"
 #include "renderer/raycast/volume_texture.h"
 #include "tf/condition_program.h"
@@ -151,6 +152,7 @@ Image GpuRaycaster::render(const RenderJob& job, RaycastStats* stats) {
   p.dims = glm::ivec4(d[0], d[1], d[2], s.skipBlock);
   p.imageSize = glm::ivec4(s.width, s.height, 0, 0);
   p.skipDims = glm::ivec4(vu.grid.dims[0], vu.grid.dims[1], vu.grid.dims[2], 0);
+  setClipParams(s.clipping, p);
   glNamedBufferSubData(params_.id(), 0, sizeof(p), &p);
 
   glUseProgram(prog.id());

@@ -32,8 +32,11 @@ struct alignas(16) RaycastParams {
   glm::vec4 shiftParams;
   glm::mat4 roiMap;
   glm::vec4 roiParams;
+  glm::vec4 clipBoxMin;
+  glm::vec4 clipBoxMax;
+  glm::vec4 clipPlanes[4];  // kMaxClipPlanes
 };
-// 4 mat4 + 17 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
-static_assert(sizeof(RaycastParams) == 4 * 64 + 22 * 16, "std140 layout of RaycastParams");
+// 4 mat4 + 23 vec4 + 5 ivec4, all 16-byte aligned: any change here must change params.glsl.
+static_assert(sizeof(RaycastParams) == 4 * 64 + 28 * 16, "std140 layout of RaycastParams");
 
 }  // namespace easel

@@ -44,6 +44,9 @@ struct ShaderKey {
   // Regions of interest: samples de-emphasised by their distance to them (any TF source).
   bool roi = false;
   DeEmphasis roiDeEmphasis = DeEmphasis::Opacity;
+  // Clipping (data/scene/clipping.h): a crop box, and this many clip planes.
+  bool clipBox = false;
+  int clipPlanes = 0;
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
@@ -52,7 +55,7 @@ struct ShaderKey {
                     classification, tfUsesGradient, twoChannels, separateChannels, additive,
                     widgetShapes, conditionRules, nmdChannels, deEmphasis, conditionProduct,
                     boundaryFeatures, wideTent, wideFootprint4, shiftColour, roi,
-                    roiDeEmphasis);
+                    roiDeEmphasis, clipBox, clipPlanes);
   }
 };
 

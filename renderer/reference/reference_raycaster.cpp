@@ -176,7 +176,13 @@ RayResult trace(const RenderJob& job, const Prepared& prep, const Ray& ray,
   const glm::dvec3 d(prep.worldToIndex * glm::dvec4(ray.dir, 0.0));
   RayResult r;
   r.depth = std::numeric_limits<double>::infinity();
-  const RaySpan span = intersectIndexBox(o, d, vol.dims());
+  RaySpan span = intersectIndexBox(o, d, vol.dims());
+  if (job.settings.clipping.active() && span.hit()) {
+    // World and index t agree (the map is affine), so the world-space cut narrows the span.
+    const ClipInterval c =
+        clipInterval(job.settings.clipping, ray.origin, ray.dir, span.t0, span.t1);
+    span = {c.t0, c.t1};
+  }
   if (!span.hit()) return r;
 
   const SampleLattice lattice = sampleLattice(span, prep.dt);

@@ -11,6 +11,7 @@ layout(local_size_x = ABUFFER_GROUP) in;
 
 #include "fusion/params.glsl"
 #include "common/ray_box.glsl"
+#include "common/clip.glsl"
 #include "raycast/camera.glsl"
 #if FUSION_VOLUMES > 0
 #include "common/reconstruct_kernels.glsl"

@@ -37,6 +37,12 @@ vec2 volumeSpan(int i, vec3 o, vec3 d) {
 // Samples k in [kFirst, kLast] of the active volumes.
 void marchLattice(inout Walk w, float kFirst, float kLast, vec3 o, vec3 d) {
   float dt = P.march.x;
+#ifdef EASEL_CLIP
+  // The cut narrows every interval on the same lattice (common/clip.glsl); meshes are not cut.
+  vec2 kept = clipInterval(o, d);
+  kFirst = max(kFirst, ceil(kept.x / dt));
+  kLast = min(kLast, floor(kept.y / dt));
+#endif
   float k = kFirst;
   for (; k <= kLast && !w.done; k += 1.0) {
     float t = k * dt;

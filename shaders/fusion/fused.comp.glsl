@@ -9,10 +9,13 @@
 //   FUSION_BRUTE_FORCE                      the baseline: no regions, every volume's box
 //                                           tested at every sample
 //   KERNEL_*, SHADING, OPACITY_PER_SAMPLE, MESH_DEPTH (opaque meshes end the rays)
+//   EASEL_CLIP, EASEL_CLIP_BOX, EASEL_CLIP_PLANES   crop box and clip planes (common/clip.glsl):
+//                                           every region's segment is cut to the kept interval
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "fusion/params.glsl"
 #include "common/ray_box.glsl"
+#include "common/clip.glsl"
 #include "raycast/camera.glsl"
 #include "common/reconstruct_kernels.glsl"
 #include "tf/opacity.glsl"
@@ -134,6 +137,9 @@ void main() {
   tEnd = meshT(px);
 #endif
   RayState s = RayState(vec3(0.0), 0.0, 1.0 / 0.0, 0u);
+#ifdef EASEL_CLIP
+  vec2 kept = clipInterval(o, d);
+#endif
 #ifdef FUSION_BRUTE_FORCE
   // One span over the union of all boxes; samples before the mesh surface only.
   vec2 span = vec2(1.0 / 0.0, -1.0 / 0.0);
@@ -143,6 +149,9 @@ void main() {
     vec2 si = intersectBox(oi, di, vec3(-0.5), vec3(V[i].dims.xyz) - 0.5);
     if (si.y >= si.x) span = vec2(min(span.x, si.x), max(span.y, si.y));
   }
+#ifdef EASEL_CLIP
+  span = vec2(max(span.x, kept.x), min(span.y, kept.y));
+#endif
   if (span.y >= span.x) {
     float dt = P.march.x;
     float kLast = floor(span.y / dt);
@@ -154,6 +163,9 @@ void main() {
   for (uint e = tileOffset[tile]; e < tileOffset[tile + 1u]; ++e) {
     FusedRegion region = R[tileEntry[e]];
     vec2 span = clipRegion(region, o, d, tEnd);
+#ifdef EASEL_CLIP
+    span = vec2(max(span.x, kept.x), min(span.y, kept.y));
+#endif
     if (span.y <= span.x) continue;
     if (!marchRegion(region, span, o, d, s)) break;
   }

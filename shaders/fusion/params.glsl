@@ -11,4 +11,7 @@ layout(std140, binding = 0) uniform FusedParams {
   vec4 shadingCoeffs;     // ambient, diffuse, specular, shininess
   ivec4 imageSize;        // width, height, region count, volume count
   ivec4 tiles;            // tile size (pixels), tiles across, tiles down
+  vec4 clipBoxMin;        // clipping (common/clip.glsl): crop box corners, world mm
+  vec4 clipBoxMax;
+  vec4 clipPlanes[4];     // normal, dot(normal, point); kMaxClipPlanes of data/scene/clipping.h
 } P;

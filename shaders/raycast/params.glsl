@@ -27,4 +27,7 @@ layout(std140, binding = 0) uniform RaycastParams {
   vec4 shiftParams;       // vessel shifts: strength k, 1 / colour range (HU)
   mat4 roiMap;            // regions of interest: volume index -> the distance texture's coordinates
   vec4 roiParams;         // regions of interest: margin (mm), floor
+  vec4 clipBoxMin;        // clipping (common/clip.glsl): crop box corners, world mm
+  vec4 clipBoxMax;
+  vec4 clipPlanes[4];     // normal, dot(normal, point); kMaxClipPlanes of data/scene/clipping.h
 } P;

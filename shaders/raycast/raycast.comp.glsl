@@ -13,10 +13,12 @@
 //   BOUNDARY_AWARE, BA_FEATURES, BA_WIDE_TENT   boundary-aware reconstruction (feature tables)
 //   TF_SHIFT_TABLES, SHIFT_COLOUR    a vessel widget shifted locally (shift tables)
 //   ROI_DISTANCE, ROI_OPACITY, ROI_SATURATION   de-emphasis by distance to atlas regions
+//   EASEL_CLIP, EASEL_CLIP_BOX, EASEL_CLIP_PLANES   crop box and clip planes (common/clip.glsl)
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "raycast/params.glsl"
 #include "common/ray_box.glsl"
+#include "common/clip.glsl"
 #include "raycast/camera.glsl"
 #include "raycast/reconstruct.glsl"
 #include "tf/opacity.glsl"
@@ -77,6 +79,11 @@ void main() {
   vec3 o = (P.worldToIndex * vec4(rayOrigin, 1.0)).xyz;
   vec3 d = (P.worldToIndex * vec4(rayDir, 0.0)).xyz;
   vec2 span = intersectBox(o, d, vec3(-0.5), vec3(P.dims.xyz) - 0.5);
+#ifdef EASEL_CLIP
+  // World and index t agree (the map is affine): the world-space cut narrows the span.
+  vec2 kept = clipInterval(rayOrigin, rayDir);
+  span = vec2(max(span.x, kept.x), min(span.y, kept.y));
+#endif
 
   float dt = P.march.x;
   vec3 colour = vec3(0.0);

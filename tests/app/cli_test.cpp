@@ -231,21 +231,21 @@ TEST(Cli, ViewerWindowShowsThePanelOverTheFrame) {
     {"type": "screenshot", "file": "cli-panel-frame.png"}])");
   const auto log = scratch("panel.log");
   const std::string cmd = std::string("xvfb-run -a -s '-screen 0 640x480x24' ") + EASEL_EXE +
-                          " view phantom:torso --size 240x200 --script " + script + " --exit > " +
+                          " view phantom:torso --size 480x400 --script " + script + " --exit > " +
                           log.string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << log;
   const Image window = readImage(scratch("panel-window.png"));
   const Image frame = readImage(scratch("panel-frame.png"));
-  ASSERT_EQ(window.width, 240);
-  ASSERT_EQ(window.height, 200);
+  ASSERT_EQ(window.width, 480);
+  ASSERT_EQ(window.height, 400);
   auto differs = [&](int x, int y) {
     const glm::vec4 a = window.at(x, y), b = frame.at(x, y);
     return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) > 0.1f;
   };
   EXPECT_TRUE(differs(12, 30));     // inside the panel
-  EXPECT_FALSE(differs(230, 190));  // the frame, untouched
+  EXPECT_FALSE(differs(470, 390));  // the frame, untouched
   int axes = 0;                     // the axes' pixels in the lower left corner
-  for (int y = 140; y < 200; ++y)
+  for (int y = 340; y < 400; ++y)
     for (int x = 0; x < 90; ++x) axes += differs(x, y);
   EXPECT_GT(axes, 20);
 }

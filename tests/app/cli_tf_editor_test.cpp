@@ -1,6 +1,7 @@
 // The viewer's transfer-function editor driven by scripts (issue 9 part 3): a widget drag
 // redraws coarse and changes the picture, undo returns to it exactly, the saved function renders
-// headless as the window drew it, and unsaved changes are never discarded unanswered (issue 13).
+// headless as the window drew it (a points widget's control points and the combine rule too),
+// and unsaved changes are never discarded unanswered (issue 13).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -76,6 +77,121 @@ TEST(CliTfEditor, DragChangesTheFrameUndoRestoresItAndTheSavedFunctionRendersHea
   const CliRun r = easel("render " + session.string() + " -o " + replayed.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_LE(maxError("tfe-redone.png", "tfe-session.png"), 1.0 / 255.0);
+}
+
+// The 2D editor on a value x gradient-magnitude function: a widget dragged in x and y and by
+// its top edge, and one added, change the picture; undo returns to it exactly; the saved 2D
+// function renders headless as the window drew it. The section is opened, so the 2D canvas
+// (and its histogram) is drawn too.
+TEST(CliTfEditor, TwoDimensionalDragChangesTheFrameUndoRestoresItAndTheSavedFunctionRenders) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const auto saved = scratch("tf2-saved.json");
+  std::filesystem::remove(saved);
+  // Kniss's arch over the bone boundary (as cli_test's), dragged down towards soft tissue.
+  const std::string arch = writeFile("tf2-arch.json", R"({"format": "easel-transfer-function",
+    "version": 1, "widgets": [{"shape": "triangle", "axes": "value-gradient", "apex": 700,
+    "half_width": 300, "y": [20, 600], "color": [1, 1, 0.9], "opacity": 0.5}]})");
+  const std::string script = writeFile("tf2-events.json", R"([
+    {"type": "tf", "command": "show"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tf2-before.png"},
+    {"type": "target_ms", "value": 5},
+    {"type": "tf_drag", "widget": 0, "by": [-450, -15], "steps": 4},
+    {"type": "tf_drag", "widget": 0, "by": [0, 150], "handle": "top", "steps": 2},
+    {"type": "tf_add", "shape": "rectangle", "value": 40, "y": 5, "opacity": 0.2},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tf2-dragged.png"},
+    {"type": "tf", "command": "save", "file": "cli-tf2-saved.json"},
+    {"type": "tf", "command": "undo"},
+    {"type": "tf", "command": "undo"},
+    {"type": "tf", "command": "undo"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tf2-undone.png"}])");
+  const std::string log = view("phantom:torso", script, "tf2", true, " --tf " + arch);
+  EXPECT_NE(log.find(": step x"), std::string::npos) << log;  // coarse while dragged
+  EXPECT_NE(log.find("transfer function saved to " + saved.string()), std::string::npos) << log;
+  EXPECT_EQ(log.find("easel: error"), std::string::npos) << log;
+  EXPECT_GT(maxError("tf2-before.png", "tf2-dragged.png"), 0.05);
+  EXPECT_EQ(maxError("tf2-before.png", "tf2-undone.png"), 0.0);
+  ASSERT_TRUE(std::filesystem::exists(saved));
+  const auto headless = scratch("tf2-headless.png");
+  const CliRun h = easel("render phantom:torso --size 64x64 --tf " + saved.string() + " -o " +
+                         headless.string());
+  ASSERT_EQ(h.exitCode, 0) << h.output;
+  EXPECT_LE(maxError("tf2-dragged.png", "tf2-headless.png"), 1.0 / 255.0);
+  // The function drawn before is the arch file's, as `easel render` draws it.
+  const auto original = scratch("tf2-original.png");
+  ASSERT_EQ(easel("render phantom:torso --size 64x64 --tf " + arch + " -o " + original.string())
+                .exitCode,
+            0);
+  EXPECT_LE(maxError("tf2-before.png", "tf2-original.png"), 1.0 / 255.0);
+}
+
+// A points widget (as imported functions have) edited point by point: one control point
+// dragged changes the picture, undo returns to it exactly, and the saved function renders
+// headless as the window drew it; a point added and one removed, and the combine rule set to
+// additive (the gaussian overlaps the points widget over bone), change it, and the rule
+// round-trips through the saved file. The section is open, so the canvas draws the points.
+TEST(CliTfEditor, PointsWidgetControlPointsAndTheCombineRuleAreEditedAndSaved) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const auto saved = scratch("tfpt-saved.json"), combined = scratch("tfpt-combined.json");
+  std::filesystem::remove(saved);
+  std::filesystem::remove(combined);
+  const std::string points = writeFile("tfpt-points.json", R"({"format":
+    "easel-transfer-function", "version": 1, "widgets": [
+    {"shape": "points", "opacity_points": [[-200, 0], [100, 0], [400, 0.3], [1300, 0.5]],
+     "color_points": [[-200, 0.9, 0.6, 0.5], [400, 0.9, 0.3, 0.2], [1300, 1, 1, 0.9]]},
+    {"shape": "gaussian", "centre": 1000, "width": 200, "color": [0.3, 0.5, 1],
+     "opacity": 0.4}]})");
+  // Point 1 (100 HU, opacity 0) to -50 HU at 0.25: soft tissue appears.
+  const std::string script = writeFile("tfpt-events.json", R"([
+    {"type": "tf", "command": "show"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfpt-before.png"},
+    {"type": "target_ms", "value": 5},
+    {"type": "tf_drag", "widget": 0, "point": 1, "by": [-150, 0.25], "steps": 4},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfpt-dragged.png"},
+    {"type": "tf", "command": "save", "file": "cli-tfpt-saved.json"},
+    {"type": "tf", "command": "undo"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfpt-undone.png"},
+    {"type": "tf", "command": "add_point", "widget": 0, "value": 700},
+    {"type": "tf", "command": "remove_point", "widget": 0, "point": 2},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfpt-removed.png"},
+    {"type": "tf", "command": "combine", "rule": "additive"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfpt-additive.png"},
+    {"type": "tf", "command": "save", "file": "cli-tfpt-combined.json"},
+    {"type": "tf", "command": "undo"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfpt-max.png"}])");
+  const std::string log = view("phantom:torso", script, "tfpt", true, " --tf " + points);
+  EXPECT_NE(log.find(": step x"), std::string::npos) << log;  // coarse while dragged
+  EXPECT_NE(log.find("transfer function saved to " + saved.string()), std::string::npos) << log;
+  EXPECT_EQ(log.find("easel: error"), std::string::npos) << log;
+  EXPECT_GT(maxError("tfpt-before.png", "tfpt-dragged.png"), 0.05);
+  EXPECT_EQ(maxError("tfpt-before.png", "tfpt-undone.png"), 0.0);
+  EXPECT_GT(maxError("tfpt-before.png", "tfpt-removed.png"), 0.01);
+  EXPECT_GT(maxError("tfpt-removed.png", "tfpt-additive.png"), 0.01);
+  EXPECT_EQ(maxError("tfpt-removed.png", "tfpt-max.png"), 0.0);
+  auto render = [&](const std::filesystem::path& tf, const std::string& png) {
+    const CliRun h = easel("render phantom:torso --size 64x64 --tf " + tf.string() + " -o " +
+                           scratch(png).string());
+    EXPECT_EQ(h.exitCode, 0) << h.output;
+  };
+  ASSERT_TRUE(std::filesystem::exists(saved));
+  render(points, "tfpt-original.png");
+  EXPECT_LE(maxError("tfpt-before.png", "tfpt-original.png"), 1.0 / 255.0);
+  render(saved, "tfpt-headless.png");
+  EXPECT_LE(maxError("tfpt-dragged.png", "tfpt-headless.png"), 1.0 / 255.0);
+  ASSERT_TRUE(std::filesystem::exists(combined));
+  std::stringstream text;
+  text << std::ifstream(combined).rdbuf();
+  EXPECT_NE(text.str().find("\"additive\""), std::string::npos) << text.str();
+  render(combined, "tfpt-combined.png");
+  EXPECT_LE(maxError("tfpt-additive.png", "tfpt-combined.png"), 1.0 / 255.0);
 }
 
 // An edit, then File > Open: the prompt holds the open, the scene stays until it is answered;
@@ -163,20 +279,24 @@ TEST(CliTfEditor, WithoutAPanelClosingAfterTheScriptDoesNotHang) {
 }
 
 // Bad editor events are reported and the session goes on: an answer with no question, a widget
-// that does not exist, a TF file that cannot be read; on a fused scene, which has no 1D
-// function of one volume to edit, the editor's events say so.
+// that does not exist, a TF file that cannot be read; on a scene of meshes alone, which has no
+// function to edit, the editor's events say so.
 TEST(CliTfEditor, BadEditorEventsAreReportedAndTheSessionGoesOn) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
   const std::string script = writeFile("tfn-events.json", R"([
     {"type": "answer", "button": "cancel"},
     {"type": "tf_drag", "widget": 7, "by": [10, 0]},
     {"type": "tf", "command": "load", "file": "cli-tfn-missing.json"},
+    {"type": "tf", "command": "add_point", "widget": 0, "value": 10},
+    {"type": "tf_drag", "widget": 0, "point": 1, "by": [10, 0]},
     {"type": "screenshot", "file": "cli-tfn-shot.png"}])");
   std::filesystem::remove(scratch("tfn-shot.png"));
   const std::string log = view("phantom:torso", script, "tfn");
   EXPECT_NE(log.find("'cancel' answers no question"), std::string::npos) << log;
   EXPECT_NE(log.find("tf_drag: no widget 7"), std::string::npos) << log;
   EXPECT_NE(log.find("cli-tfn-missing.json"), std::string::npos) << log;
+  EXPECT_NE(log.find("widget 0 is a ramp, not a points widget"), std::string::npos) << log;
+  EXPECT_NE(log.find("tf_drag: widget 0 is a ramp"), std::string::npos) << log;
   EXPECT_TRUE(std::filesystem::exists(scratch("tfn-shot.png")));
 
   const std::string fused = writeFile("tff-events.json", R"([
@@ -184,10 +304,13 @@ TEST(CliTfEditor, BadEditorEventsAreReportedAndTheSessionGoesOn) {
     {"type": "tf_drag", "widget": 0, "by": [10, 0]},
     {"type": "screenshot", "file": "cli-tff-shot.png"}])");
   std::filesystem::remove(scratch("tff-shot.png"));
-  const std::string fusedLog =
-      view((sourceRoot() / "scenes/fused-phantoms.json").string(), fused, "tff");
-  EXPECT_NE(fusedLog.find("the transfer-function editor edits 1D functions of single-volume "
-                          "scenes"),
+  const auto obj = scratch("tff-triangle.obj");
+  std::ofstream(obj) << "v -50 0 -50\nv 50 0 -50\nv 0 0 50\nf 1 2 3\n";
+  const std::string meshes = writeFile("tff-meshes.json", R"({"version": 1, "volumes": [],
+    "meshes": [{"file": ")" + obj.string() + R"(", "color": [1, 0.5, 0.2, 0.5]}]})");
+  const std::string fusedLog = view(meshes, fused, "tff");
+  EXPECT_NE(fusedLog.find("the transfer-function editor edits the 1D and 2D functions of "
+                          "single-volume scenes"),
             std::string::npos)
       << fusedLog;
   EXPECT_NE(fusedLog.find("tf_drag: the transfer-function editor"), std::string::npos) << fusedLog;

@@ -1,6 +1,7 @@
 // The transfer-function editor's model (app/viewer/tf_editor.h), GL-free: every operation, undo
 // and redo (a drag is one step, a new edit clears redo, the depth is bounded), hit testing of
-// widgets and their handles, the dirty flag, and saving and loading TF files.
+// widgets and their handles, a points widget's control points, the combine rule, the dirty
+// flag, and saving and loading TF files.
 #include "app/viewer/tf_editor.h"
 
 #include <gtest/gtest.h>
@@ -239,6 +240,154 @@ TEST(TfEditor, RefusesTwoDimensionalFunctions) {
   EXPECT_NE(test::errorMessageOf([&] { TfEditor(tf, kRange); }).find("1D"), std::string::npos);
 }
 
+// A legacy-style points widget: opacity points at -500, 0 and 500 (0, 0.8, 0.4), its colour
+// points at -500 and 500, and a widget opacity of 0.5 scaling them on the canvas.
+TfEditor pointsEditor() {
+  Widget w;
+  w.shape = WidgetShape::Points;
+  w.opacityPoints = {{-500.0, 0.0}, {0.0, 0.8}, {500.0, 0.4}};
+  w.colourPoints = {{-500.0, {1.0, 0.0, 0.0}}, {500.0, {0.0, 0.0, 1.0}}};
+  w.opacity = 0.5;
+  return TfEditor(TransferFunction({w}, CombineRule::MaxOpacity, "points"), kRange);
+}
+
+TEST(TfEditor, MovesAPointsWidgetsControlPointsClampedAtNeighboursAndTheUnitInterval) {
+  TfEditor ed = pointsEditor();
+  const TransferFunction before = ed.tf();
+  const auto& pts = [&]() -> const std::vector<OpacityPoint>& {
+    return ed.tf().widgets()[0].opacityPoints;
+  };
+  ed.movePoint(0, 1, 100.0, -0.3);
+  EXPECT_EQ(pts()[1], (OpacityPoint{100.0, 0.5}));
+  EXPECT_EQ(pts()[0], (OpacityPoint{-500.0, 0.0}));  // the others stay
+  EXPECT_EQ(pts()[2], (OpacityPoint{500.0, 0.4}));
+  EXPECT_EQ(ed.tf().widgets()[0].colourPoints, before.widgets()[0].colourPoints);
+  EXPECT_EQ(ed.pointAt(0, 1), glm::dvec2(100.0, 0.25));  // on the canvas: times 0.5
+  EXPECT_DOUBLE_EQ(ed.curveAt(0, 300.0), 0.5 * (0.5 + (0.4 - 0.5) * 0.5));
+  ed.movePoint(0, 1, 1000.0, 2.0);  // past its right neighbour, above 1
+  EXPECT_EQ(pts()[1], (OpacityPoint{500.0, 1.0}));
+  ed.movePoint(0, 1, -5000.0, -2.0);  // past its left neighbour, below 0
+  EXPECT_EQ(pts()[1], (OpacityPoint{-500.0, 0.0}));
+  ed.movePoint(0, 0, -300.0, 0.25);  // an end point is free outwards
+  EXPECT_EQ(pts()[0], (OpacityPoint{-800.0, 0.25}));
+  ed.movePoint(0, 2, 100.0, 0.0);
+  EXPECT_EQ(pts()[2], (OpacityPoint{600.0, 0.4}));
+  EXPECT_EQ(ed.edges(0), glm::dvec2(-800.0, 600.0));
+  EXPECT_EQ(ed.undoDepth(), 5u);  // one step each
+  while (ed.undo()) {
+  }
+  EXPECT_EQ(ed.tf(), before);  // exactly
+
+  // A drag of many moves is one step.
+  ed.beginDrag();
+  for (int k = 0; k < 10; ++k) ed.movePoint(0, 2, -10.0, 0.01);
+  ed.endDrag();
+  EXPECT_EQ(ed.undoDepth(), 1u);
+  EXPECT_DOUBLE_EQ(pts()[2].value, 400.0);
+  EXPECT_NEAR(pts()[2].opacity, 0.5, 1e-12);
+  EXPECT_TRUE(ed.undo());
+  EXPECT_EQ(ed.tf(), before);
+
+  EXPECT_NE(test::errorMessageOf([&] { ed.movePoint(0, 3, 1.0, 0.0); }).find("no point 3"),
+            std::string::npos);
+  EXPECT_THROW(ed.movePoint(0, -1, 1.0, 0.0), Error);
+  EXPECT_THROW(ed.movePoint(1, 0, 1.0, 0.0), Error);
+  ed.addWidget(WidgetShape::Box, 0.0);
+  EXPECT_NE(
+      test::errorMessageOf([&] { ed.movePoint(1, 0, 1.0, 0.0); }).find("not a points widget"),
+      std::string::npos);
+  EXPECT_THROW(ed.addPoint(1, 0.0), Error);
+}
+
+TEST(TfEditor, AddsPointsOnTheCurveAndRemovesThemKeepingTwo) {
+  TfEditor ed = pointsEditor();
+  const TransferFunction before = ed.tf();
+  const double curve = ed.curveAt(0, 250.0);
+  EXPECT_EQ(ed.addPoint(0, 250.0), 2);
+  auto pts = [&] { return ed.tf().widgets()[0].opacityPoints; };
+  ASSERT_EQ(pts().size(), 4u);
+  EXPECT_EQ(pts()[2].value, 250.0);
+  EXPECT_DOUBLE_EQ(pts()[2].opacity, 0.6);  // halfway from 0.8 to 0.4
+  EXPECT_DOUBLE_EQ(ed.curveAt(0, 250.0), curve);  // the function is as it was
+  for (double v : {-400.0, 100.0, 400.0}) {
+    EXPECT_DOUBLE_EQ(ed.curveAt(0, v), TfEditor(before, kRange).curveAt(0, v)) << v;
+  }
+  EXPECT_EQ(ed.tf().widgets()[0].colourPoints, before.widgets()[0].colourPoints);
+  EXPECT_EQ(ed.addPoint(0, 900.0), 4);  // beyond the end: the end's opacity, held
+  EXPECT_EQ(pts().back(), (OpacityPoint{900.0, 0.4}));
+  EXPECT_EQ(ed.addPoint(0, 0.0), 2);  // after a point at the same value
+  EXPECT_EQ(pts()[2], (OpacityPoint{0.0, 0.8}));
+  EXPECT_EQ(ed.undoDepth(), 3u);
+
+  ed.removePoint(0, 2);
+  ed.removePoint(0, 4);
+  ed.removePoint(0, 2);
+  EXPECT_EQ(ed.tf(), before);
+  ed.removePoint(0, 1);
+  ASSERT_EQ(pts().size(), 2u);
+  EXPECT_EQ(pts()[1], (OpacityPoint{500.0, 0.4}));
+  const TransferFunction two = ed.tf();
+  const std::string message = test::errorMessageOf([&] { ed.removePoint(0, 0); });
+  EXPECT_NE(message.find("at least 2 points"), std::string::npos) << message;
+  EXPECT_THROW(ed.removePoint(0, 0), Error);
+  EXPECT_EQ(ed.tf(), two);
+  EXPECT_THROW(ed.removePoint(0, 5), Error);
+  EXPECT_THROW(ed.addPoint(0, std::nan("")), Error);
+  while (ed.undo()) {
+  }
+  EXPECT_EQ(ed.tf(), before);
+}
+
+TEST(TfEditor, RecoloursTheColourPointNearestAControlPoint) {
+  TfEditor ed = pointsEditor();
+  EXPECT_EQ(ed.pointColour(0, 0), glm::dvec3(1.0, 0.0, 0.0));
+  ed.setPointColour(0, 1, {0.0, 2.0, 0.0});  // 0 is as near -500 as 500: the first
+  EXPECT_EQ(ed.tf().widgets()[0].colourPoints[0].rgb, glm::dvec3(0.0, 1.0, 0.0));
+  ed.setPointColour(0, 2, {0.5, 0.5, 0.5});
+  EXPECT_EQ(ed.tf().widgets()[0].colourPoints[1].rgb, glm::dvec3(0.5));
+  EXPECT_EQ(ed.undoDepth(), 2u);
+  // One colour: each opacity point gets a colour point of it first, then one is set.
+  ed.setColour(0, {0.2, 0.4, 0.6});
+  ed.setPointColour(0, 2, {1.0, 1.0, 1.0});
+  const std::vector<ColourPoint> c = ed.tf().widgets()[0].colourPoints;
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0], (ColourPoint{-500.0, {0.2, 0.4, 0.6}}));
+  EXPECT_EQ(c[1], (ColourPoint{0.0, {0.2, 0.4, 0.6}}));
+  EXPECT_EQ(c[2], (ColourPoint{500.0, {1.0, 1.0, 1.0}}));
+}
+
+TEST(TfEditor, HitTestsAPointsWidgetsControlPointsFirst) {
+  TfEditor ed = pointsEditor();  // points on the canvas at (-500, 0), (0, 0.4), (500, 0.2)
+  const double tv = 5.0, to = 0.02;
+  EXPECT_EQ(ed.hit(2.0, 0.41, tv, to), (TfHit{0, TfHandle::Point, 1}));
+  EXPECT_EQ(ed.hit(498.0, 0.2, tv, to), (TfHit{0, TfHandle::Point, 2}));
+  EXPECT_EQ(ed.hit(-500.0, 0.0, tv, to), (TfHit{0, TfHandle::Point, 0}));
+  // The outer points are the edges: away from the point, the edge.
+  EXPECT_EQ(ed.hit(-500.0, 0.3, tv, to), (TfHit{0, TfHandle::LeftEdge}));
+  // Under the curve as drawn (0.5 * the points), not as normalised to its peak.
+  EXPECT_EQ(ed.hit(100.0, 0.3, tv, to), (TfHit{0, TfHandle::Body}));
+  EXPECT_EQ(ed.hit(100.0, 0.45, tv, to), TfHit{});
+  // The nearest point in reach wins.
+  ed.addPoint(0, 3.0);
+  EXPECT_EQ(ed.hit(2.5, 0.4, tv, to).point, 2);
+  EXPECT_EQ(ed.hit(0.5, 0.4, tv, to).point, 1);
+}
+
+TEST(TfEditor, CombineRuleIsOneUndoableStepAndSaved) {
+  TfEditor ed = pointsEditor();
+  ed.setCombineRule(CombineRule::Additive);
+  EXPECT_EQ(ed.tf().combineRule(), CombineRule::Additive);
+  EXPECT_TRUE(ed.dirty());
+  const auto file = test::outputDir() / "tf-editor-points.json";
+  ed.movePoint(0, 1, 50.0, 0.1);
+  ed.save(file);
+  EXPECT_EQ(loadTransferFunction(file), ed.tf());
+  EXPECT_EQ(loadTransferFunction(file).combineRule(), CombineRule::Additive);
+  ed.undo();
+  ed.undo();
+  EXPECT_EQ(ed.tf().combineRule(), CombineRule::MaxOpacity);
+}
+
 TEST(TfEditorScript, ParsesTheEditorEvents) {
   const auto events = parseEventScript(R"([
     {"type": "tf_add", "shape": "gaussian", "value": 300},
@@ -247,9 +396,25 @@ TEST(TfEditorScript, ParsesTheEditorEvents) {
     {"type": "tf", "command": "undo"},
     {"type": "tf", "command": "save", "file": "out/tf.json"},
     {"type": "answer", "button": "discard"},
-    {"type": "answer", "button": "save", "file": "a.json"}])",
+    {"type": "answer", "button": "save", "file": "a.json"},
+    {"type": "tf_drag", "widget": 2, "point": 3, "by": [-10, 0.2]},
+    {"type": "tf", "command": "add_point", "widget": 1, "value": -120.5},
+    {"type": "tf", "command": "remove_point", "widget": 1, "point": 4},
+    {"type": "tf", "command": "combine", "rule": "additive"}])",
                                        "/scripts/s.json");
-  ASSERT_EQ(events.size(), 7u);
+  ASSERT_EQ(events.size(), 11u);
+  EXPECT_EQ(events[7].type, ScriptEvent::Type::TfDrag);
+  EXPECT_EQ(events[7].widget, 2);
+  EXPECT_EQ(events[7].point, 3);
+  EXPECT_EQ(events[7].to, glm::dvec2(-10, 0.2));
+  EXPECT_EQ(events[1].point, -1);  // a widget's body
+  EXPECT_EQ(events[8].text, "add_point");
+  EXPECT_EQ(events[8].widget, 1);
+  EXPECT_EQ(events[8].value, -120.5);
+  EXPECT_EQ(events[9].text, "remove_point");
+  EXPECT_EQ(events[9].point, 4);
+  EXPECT_EQ(events[10].text, "combine");
+  EXPECT_EQ(events[10].mode, std::optional<std::string>("additive"));
   EXPECT_EQ(events[0].type, ScriptEvent::Type::TfAdd);
   EXPECT_EQ(events[0].text, "gaussian");
   EXPECT_EQ(events[0].value, 300.0);
@@ -272,8 +437,8 @@ TEST(TfEditorScript, ErrorsNameTheProblem) {
   auto error = [](const std::string& text) {
     return test::errorMessageOf([&] { parseEventScript(text, "s.json"); });
   };
-  EXPECT_NE(error(R"([{"type": "tf_add", "shape": "ellipse", "value": 1}])")
-                .find("unknown shape 'ellipse'"),
+  EXPECT_NE(error(R"([{"type": "tf_add", "shape": "star", "value": 1}])")
+                .find("unknown shape 'star'"),
             std::string::npos);
   EXPECT_NE(error(R"([{"type": "tf_add", "shape": "box"}])").find("needs 'value'"),
             std::string::npos);
@@ -285,14 +450,36 @@ TEST(TfEditorScript, ErrorsNameTheProblem) {
   EXPECT_NE(error(R"([{"type": "tf_drag", "widget": 0, "by": [1, 0.1], "handle": "left"}])")
                 .find("opacity of 0"),
             std::string::npos);
-  EXPECT_NE(error(R"([{"type": "tf_drag", "widget": 0, "by": [1, 0], "handle": "top"}])")
-                .find("unknown handle 'top'"),
+  EXPECT_NE(error(R"([{"type": "tf_drag", "widget": 0, "by": [1, 0], "handle": "middle"}])")
+                .find("unknown handle 'middle'"),
             std::string::npos);
   EXPECT_NE(error(R"([{"type": "tf", "command": "flip"}])").find("unknown tf command 'flip'"),
             std::string::npos);
   EXPECT_NE(error(R"([{"type": "tf", "command": "save"}])").find("needs 'file'"),
             std::string::npos);
   EXPECT_NE(error(R"([{"type": "tf", "command": "undo", "file": "x"}])").find("takes no 'file'"),
+            std::string::npos);
+  EXPECT_NE(error(R"([{"type": "tf_drag", "widget": 0, "point": 1, "by": [1, 0],
+                       "handle": "left"}])")
+                .find("no 'handle'"),
+            std::string::npos);
+  EXPECT_NE(error(R"([{"type": "tf", "command": "add_point", "widget": 0}])")
+                .find("needs 'value'"),
+            std::string::npos);
+  EXPECT_NE(error(R"([{"type": "tf", "command": "remove_point", "widget": 0}])")
+                .find("needs 'point'"),
+            std::string::npos);
+  EXPECT_NE(error(R"([{"type": "tf", "command": "undo", "widget": 0}])")
+                .find("'undo' takes no 'widget'"),
+            std::string::npos);
+  EXPECT_NE(error(R"([{"type": "tf", "command": "add_point", "widget": 0, "value": 1,
+                       "point": 2}])")
+                .find("'add_point' takes no 'point'"),
+            std::string::npos);
+  EXPECT_NE(error(R"([{"type": "tf", "command": "combine", "rule": "sum"}])")
+                .find("unknown combine rule 'sum'"),
+            std::string::npos);
+  EXPECT_NE(error(R"([{"type": "tf", "command": "combine"}])").find("needs 'rule'"),
             std::string::npos);
   EXPECT_NE(error(R"([{"type": "answer", "button": "ok"}])").find("unknown button 'ok'"),
             std::string::npos);

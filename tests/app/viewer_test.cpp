@@ -148,21 +148,21 @@ TEST(RecentFiles, NewestFirstAtMostTenAndNeverOverwritesAForeignFile) {
   std::filesystem::remove_all(dir);
   {
     RecentFiles r(dir / "recent.json");
-    for (int i = 0; i < 12; ++i) EXPECT_EQ(r.add("file" + std::to_string(i)), "");
-    r.add("file5");
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(r.add({"file" + std::to_string(i), ""}), "");
+    r.add({"file5", ""});
     EXPECT_EQ(r.entries().size(), 10u);
-    EXPECT_EQ(r.entries().front(), "file5");
+    EXPECT_EQ(r.entries().front().input, "file5");
   }
   RecentFiles again(dir / "recent.json");
   ASSERT_EQ(again.entries().size(), 10u);
-  EXPECT_EQ(again.entries()[0], "file5");
-  EXPECT_EQ(again.entries()[1], "file11");
+  EXPECT_EQ(again.entries()[0].input, "file5");
+  EXPECT_EQ(again.entries()[1].input, "file11");
   std::ofstream(dir / "foreign.json") << "my notes";
   std::string warning;
   RecentFiles foreign(dir / "foreign.json", &warning);
   EXPECT_NE(warning.find("foreign.json"), std::string::npos) << warning;
-  foreign.add("x");
-  EXPECT_EQ(foreign.entries().front(), "x");
+  foreign.add({"x", ""});
+  EXPECT_EQ(foreign.entries().front().input, "x");
   std::stringstream kept;
   kept << std::ifstream(dir / "foreign.json").rdbuf();
   EXPECT_EQ(kept.str(), "my notes");
@@ -170,7 +170,8 @@ TEST(RecentFiles, NewestFirstAtMostTenAndNeverOverwritesAForeignFile) {
 }
 
 TEST(SceneLoader, LoadsOffTheCallingThreadReportsFailuresAndCancels) {
-  SceneLoader loader([](const std::string& input, const Progress& progress) {
+  SceneLoader loader([](const OpenRequest& request, const Progress& progress) {
+    const std::string& input = request.input;
     if (input == "bad") throw InputError("bad", "is not a study");
     if (input == "slow")
       for (int i = 0; i < 10000; ++i) {
@@ -188,16 +189,16 @@ TEST(SceneLoader, LoadsOffTheCallingThreadReportsFailuresAndCancels) {
   };
   ViewerScene scene;
   std::string error;
-  ASSERT_TRUE(loader.start("good"));
+  ASSERT_TRUE(loader.start({"good", ""}));
   wait(scene, error);
   EXPECT_EQ(error, "");
   EXPECT_EQ(scene.input, "good");
-  ASSERT_TRUE(loader.start("bad"));
+  ASSERT_TRUE(loader.start({"bad", ""}));
   wait(scene, error);
   EXPECT_EQ(error, "bad: is not a study");
-  ASSERT_TRUE(loader.start("slow"));
+  ASSERT_TRUE(loader.start({"slow", ""}));
   EXPECT_TRUE(loader.busy());
-  EXPECT_FALSE(loader.start("another"));  // one load at a time
+  EXPECT_FALSE(loader.start({"another", ""}));  // one load at a time
   loader.cancel();
   wait(scene, error);
   EXPECT_EQ(error, "cancelled");

@@ -6,7 +6,7 @@ easel_add_test(NAME easel_fusion_cpu_tests SOURCES fused_reference_test.cpp
 
 # The BSP raycaster against the brute-force CPU reference; degenerate scenes, meshes, reuse.
 easel_add_test(NAME easel_fusion_gpu_tests
-  SOURCES fused_gpu_test.cpp fused_golden_test.cpp
+  SOURCES fused_gpu_test.cpp fused_golden_test.cpp fused_clipping_test.cpp
           ${CMAKE_SOURCE_DIR}/tests/raycast/gpu_fixture.cpp
   LIBS easel_fusion LABELS gpu)
 

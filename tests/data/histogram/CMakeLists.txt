@@ -6,5 +6,6 @@ easel_add_test(NAME easel_histogram_tests
     histogram_extremes_test.cpp
     histogram_cache_test.cpp
     histogram_format_test.cpp
+    value_gradient_histogram_test.cpp
   LIBS Threads::Threads
   LABELS unit)
