@@ -83,6 +83,7 @@ bool planeControls(Clipping& c, const Bounds& bounds, ClipSectionResult& r) {
 ClipSectionResult drawClipSection(ClipControls& c) {
   ClipSectionResult r;
   if (!c.clipping) return r;
+  if (c.open) ImGui::SetNextItemOpen(true);
   if (!ImGui::CollapsingHeader("Clipping")) return r;
   r.changed |= boxControls(*c.clipping, c.bounds, r);
   if (c.clipping->cropBox && c.showHandles)

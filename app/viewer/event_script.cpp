@@ -232,6 +232,14 @@ class ScriptReader : private JsonFields {
         e.a = {u[0], u[1], u[2]};
         e.b = {v[0], v[1], v[2]};
       }
+    } else if (type == "panel") {
+      checkKeys(j, p, {"type", "open"});
+      e.type = ScriptEvent::Type::Panel;
+      e.text = string(required("open"), at(p, "open"));
+      if (e.text != "scene" && e.text != "clipping" && e.text != "reconstruction" &&
+          e.text != "tf")
+        fail(at(p, "open"), "unknown section '" + e.text +
+                                "' (known: scene, clipping, reconstruction, tf)");
     } else if (type == "crop_drag") {
       checkKeys(j, p, {"type", "face", "by", "steps"});
       e.type = ScriptEvent::Type::CropDrag;
@@ -260,7 +268,7 @@ class ScriptReader : private JsonFields {
                               "' (known: drag, scroll, key, view, target_ms, idle, wait, "
                               "screenshot, window_screenshot, open, tf_add, tf_drag, tf, "
                               "answer, volume, mesh, conditions, reconstruction, crop_box, clip_plane, "
-                              "crop_drag)");
+                              "crop_drag, panel)");
     }
     return e;
   }

@@ -54,6 +54,8 @@
 //   {"type": "clip_plane", "clear": true}                           removes them all
 //   {"type": "crop_drag", "face": "max_x", "by": [dx, dy], "steps": 4}   a mouse drag from the
 //    face's handle (min_x, max_x, min_y, max_y, min_z, max_z) by dx, dy window pixels
+// The panel: {"type": "panel", "open": "scene" | "clipping" | "reconstruction" | "tf"} opens a
+// collapsed section (for screenshots).
 // Coordinates are window pixels, top-left origin.
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -86,7 +88,8 @@ struct ScriptEvent {
     Reconstruction,
     CropBox,
     ClipPlane,
-    CropDrag
+    CropDrag,
+    Panel
   };
   Type type = Type::Idle;
   glm::dvec2 from{0.0}, to{0.0};

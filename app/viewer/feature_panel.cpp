@@ -93,6 +93,7 @@ void conditionControls(const TransferFunction& tf, FeaturePanelState& st,
 FeatureSectionResult drawFeatureSection(FeatureControls& c, FeaturePanelState& st) {
   FeatureSectionResult r;
   if (!c.settings || !c.function) return r;
+  if (c.open) ImGui::SetNextItemOpen(true);
   if (!ImGui::CollapsingHeader("Reconstruction and conditions")) return r;
   reconstructionControls(*c.settings, r);
   ImGui::Separator();

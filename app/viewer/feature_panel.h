@@ -15,6 +15,7 @@ namespace easel {
 struct FeatureControls {
   RenderSettings* settings = nullptr;         // the scene's full-quality settings
   const TransferFunction* function = nullptr;  // what the rules are parsed against
+  bool open = false;                           // open the collapsed section (scripts)
 };
 
 struct FeaturePanelState {

@@ -1,6 +1,7 @@
 #include "app/viewer/scene_edits.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "data/error.h"
@@ -23,6 +24,10 @@ SceneEdits::SceneEdits(const Scene& scene, const FusedJob& loaded,
     if (!scene.volumes[e].visible) continue;
     VolumeEdit v;
     v.entry = int(e);
+    const VolumeEntry& ve = scene.volumes[e];
+    v.label = "volumes[" + std::to_string(e) + "] " +
+              (ve.phantom.empty() ? std::filesystem::path(ve.file).filename().string()
+                                  : "phantom:" + ve.phantom);
     v.drawn = loaded.volumes[next];
     v.data = volumes.at(next);
     v.loadedVoxelToWorld = v.data->voxelToWorld;
@@ -38,6 +43,8 @@ SceneEdits::SceneEdits(const Scene& scene, const FusedJob& loaded,
     const OpaqueMesh& om = loaded.meshes[next];
     MeshEdit m;
     m.entry = int(e);
+    m.label = "meshes[" + std::to_string(e) + "] " +
+              std::filesystem::path(scene.meshes[e].file).filename().string();
     m.name = om.name;
     m.loaded = om.mesh;
     m.loadedTransform = scene.meshes[e].transform;

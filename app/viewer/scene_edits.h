@@ -33,6 +33,7 @@ struct ObjectPlacement {
 
 struct VolumeEdit {
   int entry = 0;       // index in the scene's volumes
+  std::string label;   // short, for the panel: "volumes[1] T2.nii.gz"
   FusedVolume drawn;   // function, table and weight, as drawn while visible
   Volume* data = nullptr;
   glm::dmat4 loadedVoxelToWorld{1.0}, loadedTransform{1.0};
@@ -44,6 +45,7 @@ struct VolumeEdit {
 struct MeshEdit {
   int entry = 0;  // index in the scene's meshes
   std::string name;
+  std::string label;  // short, for the panel: "meshes[0] aorta.nii.gz"
   const Mesh* loaded = nullptr;
   std::shared_ptr<const Mesh> moved;  // the positions under the placement; null: none
   glm::dmat4 loadedTransform{1.0};

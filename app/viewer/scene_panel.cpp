@@ -35,6 +35,7 @@ bool placementControls(ObjectPlacement& p, SceneSectionResult& r) {
 SceneSectionResult drawSceneSection(SceneControls& c) {
   SceneSectionResult r;
   if (!c.edits) return r;
+  if (c.open) ImGui::SetNextItemOpen(true);
   if (!ImGui::CollapsingHeader("Scene")) return r;
   SceneEdits& edits = *c.edits;
   for (std::size_t i = 0; i < edits.volumes().size(); ++i) {
@@ -43,7 +44,8 @@ SceneSectionResult drawSceneSection(SceneControls& c) {
     ImGui::Separator();
     if (ImGui::Checkbox("##visible", &v.visible)) r.changed = true;
     ImGui::SameLine();
-    ImGui::TextUnformatted(v.drawn.name.c_str());
+    ImGui::TextUnformatted(v.label.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", v.drawn.name.c_str());
     if (ImGui::RadioButton("edit its function", c.editedVolume == int(i))) r.editVolume = int(i);
     float w = float(v.drawn.weight);
     if (ImGui::SliderFloat("weight", &w, 0.0f, 1.0f, "%.2f")) {
@@ -63,7 +65,8 @@ SceneSectionResult drawSceneSection(SceneControls& c) {
     ImGui::Separator();
     if (ImGui::Checkbox("##visible", &m.visible)) r.changed = true;
     ImGui::SameLine();
-    ImGui::TextUnformatted(m.name.c_str());
+    ImGui::TextUnformatted(m.label.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", m.name.c_str());
     float rgba[4] = {float(m.colour.r), float(m.colour.g), float(m.colour.b), float(m.opacity)};
     if (ImGui::ColorEdit4("colour, opacity", rgba, ImGuiColorEditFlags_AlphaBar)) {
       m.colour = glm::clamp(glm::dvec3(rgba[0], rgba[1], rgba[2]), 0.0, 1.0);

@@ -9,6 +9,7 @@ namespace easel {
 struct SceneControls {
   SceneEdits* edits = nullptr;
   int editedVolume = -1;  // the volume whose function the editor shows (index in volumes())
+  bool open = false;      // open the collapsed section (scripts)
 };
 
 struct SceneSectionResult {

@@ -6,6 +6,8 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 #include <glm/geometric.hpp>
 
 namespace easel {
@@ -57,6 +59,15 @@ void drawOrientationAxes(const Camera& camera) {
 }
 
 }  // namespace
+
+bool ViewerPanel::openSection(const std::string& name) {
+  if (name == "scene") openScene_ = true;
+  else if (name == "clipping") openClipping_ = true;
+  else if (name == "reconstruction") openFeatures_ = true;
+  else if (name == "tf") openTfEditor();
+  else return false;
+  return true;
+}
 
 PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, RenderJob* job,
                                const PanelFiles& files, const Camera& camera,
@@ -113,6 +124,14 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     ImGui::ProgressBar(float(files.fraction), ImVec2(260.0f, 0.0f));
     ImGui::SameLine();
     if (ImGui::Button("cancel")) a.cancelLoad = true;
+  }
+  if (!files.deriving.empty()) {
+    // No progress to report (the derivation has no checkpoints): a pulse shows it is alive.
+    const float pulse = 0.5f + 0.5f * std::sin(float(ImGui::GetTime()) * 4.0f);
+    ImGui::Text("deriving %s...", files.deriving.c_str());
+    ImGui::ProgressBar(pulse, ImVec2(260.0f, 0.0f), "");
+    ImGui::SameLine();
+    if (ImGui::Button("cancel##derive")) a.cancelDerived = true;
   }
   if (!files.error.empty()) ImGui::OpenPopup("Error");
   if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -171,17 +190,20 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     a.active |= ImGui::IsItemActive();
   }
   if (scene) {
+    scene->open = std::exchange(openScene_, false);
     const SceneSectionResult r = drawSceneSection(*scene);
     a.sceneChanged = r.changed;
     a.active |= r.active;
     a.editVolume = r.editVolume;
   }
   if (clip) {
+    clip->open = std::exchange(openClipping_, false);
     const ClipSectionResult r = drawClipSection(*clip);
     a.changed |= r.changed;
     a.active |= r.active;
   }
   if (features) {
+    features->open = std::exchange(openFeatures_, false);
     FeatureSectionResult r = drawFeatureSection(*features, featureState_);
     a.changed |= r.changed;
     a.active |= r.active;

@@ -28,6 +28,7 @@ struct PanelFiles {
   std::string stage, loadingInput;
   const std::vector<OpenRequest>* recent = nullptr;
   std::string error;  // shown in a dialog until dismissed
+  std::string deriving;  // non-empty: what an edit's meta-data derivation computes
   // Non-empty ("opening X", "closing the window"): the unsaved transfer-function changes prompt.
   std::string unsavedPrompt;
 };
@@ -35,6 +36,7 @@ struct PanelFiles {
 struct PanelActions {
   std::optional<OpenRequest> open;  // File > Open (the browser, the series picker) or Recent
   bool cancelLoad = false;
+  bool cancelDerived = false;  // the derivation's edit is undone
   bool errorDismissed = false;
   std::optional<std::string> saveScreenshot;  // File > Save screenshot, at shotWidth x shotHeight
   int shotWidth = 0, shotHeight = 0;
@@ -72,6 +74,9 @@ class ViewerPanel {
   bool wantsMouse() const;
   // Opens the collapsed "Transfer function" section on the next frame (a script's tf show).
   void openTfEditor() { tfState_.openRequested = true; }
+  // Opens a collapsed section on the next frame (scripts): "scene", "clipping",
+  // "reconstruction" or "tf"; false for another name.
+  bool openSection(const std::string& name);
 
  private:
   FileDialog openDialog_{FileDialogMode::Open, "Open"};
@@ -82,6 +87,7 @@ class ViewerPanel {
   int shotSize_[2] = {1024, 1024};
   TfEditorPanelState tfState_;
   FeaturePanelState featureState_;
+  bool openScene_ = false, openClipping_ = false, openFeatures_ = false;
 };
 
 }  // namespace easel

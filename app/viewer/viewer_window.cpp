@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/viewer/condition_text.h"
+#include "app/viewer/derived_data_task.h"
 #include "app/viewer/event_script.h"
 #include "app/viewer/interaction.h"
 #include "app/viewer/pointer_input.h"
@@ -158,6 +159,9 @@ struct Shown {
   std::vector<std::unique_ptr<TfEditor>> parked;
   int editorVolume = -1;
   bool conditionsEdited = false;  // the frame's function has new conditions (no editor)
+  // Single-volume scenes: the meta-data an edit needs, derived off the render thread. Last, so
+  // it is destroyed (waiting for a running derivation) before the volume it reads.
+  std::unique_ptr<DerivedDataTask> derived = std::make_unique<DerivedDataTask>();
   bool dirtyEditor() const {
     if (editor && editor->dirty()) return true;
     return std::any_of(parked.begin(), parked.end(), [](const auto& e) { return e && e->dirty(); });
@@ -306,6 +310,18 @@ Shown show(ViewerScene scene, int width, int height) {
   return s;
 }
 
+// Whether drawing `tf` with this reconstruction needs meta-data derived from the whole volume.
+bool needsDerived(const TransferFunction& tf, Reconstruction r) {
+  return !tf.conditions.empty() || r == Reconstruction::BoundaryAware;
+}
+
+// Starts deriving for `tf` (false while a derivation runs: the caller asks again later).
+bool startDerived(Shown& s, TransferFunction tf, Reconstruction r, std::uint64_t tag) {
+  Frame& f = *s.scene.single;
+  return s.derived->start(*f.volume, {std::move(tf), r, s.full.tfTableSize, f.scene.path, tag},
+                          f.nmdCache);
+}
+
 // Rebakes the frame's table when the editor's function changed; true then. An edit the frame
 // cannot draw (its spatial conditions name a label no widget has any more) is undone and
 // reported (easel::Error).
@@ -331,6 +347,12 @@ bool applyEditor(Shown& shown) {
     return true;
   }
   Frame& f = *shown.scene.single;
+  if (needsDerived(shown.editor->tf(), shown.full.reconstruction)) {
+    // Off the render thread; the frame keeps its function until installDerived. While one
+    // derivation runs this is asked again each frame, and the latest edit goes next.
+    startDerived(shown, shown.editor->tf(), shown.full.reconstruction, shown.editor->revision());
+    return false;
+  }
   auto apply = [&] {
     f.transferFunction = shown.editor->tf();
     setTransferFunction(f.job, f.transferFunction);
@@ -666,17 +688,13 @@ void runViewer(const ViewerConfig& config) {
     try {
       if (shown.editor) {
         shown.editor->setConditions(c);
-      } else {
+      } else {  // no editor: the frame's own function, through the same derivation
         Frame& f = *shown.scene.single;
-        const SpatialConditions kept = f.transferFunction.conditions;
-        try {
-          setSpatialConditions(f, c);
-        } catch (const Error&) {
-          setSpatialConditions(f, kept);
-          throw;
-        }
-        shown.conditionsEdited = true;
-        redraw = true;
+        c.validate("spatial conditions");
+        TransferFunction next = f.transferFunction;
+        next.conditions = c;
+        if (!startDerived(shown, next, shown.full.reconstruction, 0))
+          throw Error("the meta-data of the last edit are still being derived; try again");
       }
     } catch (const Error& e) {
       files.error = std::string("The spatial conditions were not applied: ") + e.what();
@@ -684,20 +702,85 @@ void runViewer(const ViewerConfig& config) {
                    e.what());
     }
   };
-  // Boundary-aware reconstruction switched on or off in shown.full: its features follow.
+  // Boundary-aware reconstruction switched on or off in shown.full: off at once, on once its
+  // features are derived (installDerived); until then the frame stays as it is drawn.
   auto reconstruct = [&] {
     Frame& f = *shown.scene.single;
+    const Reconstruction wanted = shown.full.reconstruction;
+    shown.full.reconstruction = f.job.settings.reconstruction;
+    if (wanted == shown.full.reconstruction) return;
+    if (wanted == Reconstruction::Standard) {
+      shown.full.reconstruction = wanted;
+      f.job.boundary.reset();
+      redraw = true;
+      return;
+    }
+    if (!startDerived(shown, f.transferFunction, wanted, shown.editor ? shown.bakedRevision : 0)) {
+      files.error = "The meta-data of the last edit are still being derived; try again.";
+      std::fprintf(stderr, "easel: error: boundary-aware reconstruction: the meta-data of the "
+                   "last edit are still being derived; try again\n");
+    }
+  };
+  // A finished derivation: its function and meta-data are drawn from now on, unless it was
+  // cancelled, failed, or the frame cannot draw it; then the editor returns to the function
+  // drawn and the error is reported.
+  auto installDerived = [&] {
+    if (!shown.scene.single) return;
+    std::optional<DerivedDataTask::Result> r = shown.derived->take();
+    if (!r) return;
+    Frame& f = *shown.scene.single;
+    f.nmdCache = std::move(r->cache);
+    auto revert = [&] {
+      if (!shown.editor) return;
+      shown.editor->endDrag();
+      while (!(shown.editor->tf() == f.transferFunction) && shown.editor->canUndo())
+        shown.editor->undo();
+      shown.bakedRevision = shown.editor->revision();
+    };
+    const bool reconstruction = r->reconstruction != shown.full.reconstruction;
+    auto report = [&](const std::string& what) {
+      const std::string head = reconstruction ? "boundary-aware reconstruction is off"
+                                              : "the transfer-function edit was undone";
+      files.error = head + ": " + what;
+      std::fprintf(stderr, "easel: error: %s: %s\n", head.c_str(), what.c_str());
+    };
+    if (r->cancelled) {
+      revert();
+      std::fprintf(stderr, "easel: deriving %s cancelled: the frame is kept as it was\n",
+                   shown.derived->what().c_str());
+      return;
+    }
+    if (!r->error.empty()) {
+      revert();
+      report(r->error);
+      return;
+    }
+    if (shown.editor && r->tag < shown.bakedRevision) return;  // a later edit is drawn already
+    const TransferFunction keptTf = f.transferFunction;
+    const auto keptNmd = f.job.nmd;
+    const auto keptBoundary = f.job.boundary;
+    const Reconstruction keptReconstruction = shown.full.reconstruction;
     try {
+      f.transferFunction = r->tf;
+      setTransferFunction(f.job, r->tf);
+      f.job.nmd = r->nmd;
+      f.job.boundary = r->boundary;
+      shown.full.reconstruction = r->reconstruction;
       f.job.settings = quality.apply(shown.full);
-      updateBoundaryAware(f);
       f.job.checkSupported();
     } catch (const Error& e) {
-      shown.full.reconstruction = Reconstruction::Standard;
+      f.transferFunction = keptTf;
+      setTransferFunction(f.job, keptTf);
+      f.job.nmd = keptNmd;
+      f.job.boundary = keptBoundary;
+      shown.full.reconstruction = keptReconstruction;
       f.job.settings = quality.apply(shown.full);
-      updateBoundaryAware(f);
-      files.error = std::string("Boundary-aware reconstruction is off: ") + e.what();
-      std::fprintf(stderr, "easel: error: boundary-aware reconstruction is off: %s\n", e.what());
+      revert();
+      report(e.what());
+      return;
     }
+    if (shown.editor && r->tag > 0) shown.bakedRevision = r->tag;
+    if (!shown.editor && !(r->tf == keptTf)) shown.conditionsEdited = true;
     redraw = true;
   };
   // The clipping section's script events: a cut the renderers refuse is reported, not drawn.
@@ -842,8 +925,10 @@ void runViewer(const ViewerConfig& config) {
     }
     // "idle" holds the script until the ladder is back at full quality, "open" until the load
     // has finished.
-    if (wantIdle && quality.full() && !redraw) wantIdle = false;
-    const bool holding = (wantIdle && !quality.full()) || waitLoad || loader.busy();
+    installDerived();
+    const bool deriving = shown.derived->busy();
+    if (wantIdle && quality.full() && !redraw && !deriving) wantIdle = false;
+    const bool holding = (wantIdle && !quality.full()) || waitLoad || loader.busy() || deriving;
     if (const ScriptEvent* e = holding ? nullptr : player.step(*ui, pointer, quality, shown.editor.get())) {
       if (e->type == ScriptEvent::Type::Idle) wantIdle = true;
       if (e->type == ScriptEvent::Type::Screenshot) saveScreenshot(e->text);
@@ -853,6 +938,7 @@ void runViewer(const ViewerConfig& config) {
         sceneEvent(*e);
       if (e->type == ScriptEvent::Type::CropBox || e->type == ScriptEvent::Type::ClipPlane)
         clipEvent(*e);
+      if (e->type == ScriptEvent::Type::Panel && panel) panel->openSection(e->text);
       if (e->type == ScriptEvent::Type::Conditions ||
           e->type == ScriptEvent::Type::Reconstruction)
         featureEvent(*e);
@@ -887,6 +973,7 @@ void runViewer(const ViewerConfig& config) {
       files.fraction = loader.fraction();
       files.stage = loader.stage();
       files.loadingInput = loader.request().label();
+      files.deriving = shown.derived->busy() ? shown.derived->what() : std::string();
       files.unsavedPrompt = !pending.active ? ""
                             : pending.close ? "closing the window"
                                             : "opening " + pending.input.label();
@@ -934,6 +1021,7 @@ void runViewer(const ViewerConfig& config) {
       }
       if (a.open) open(*a.open);
       if (a.cancelLoad) loader.cancel();
+      if (a.cancelDerived) shown.derived->cancel();
       if (a.errorDismissed) files.error.clear();
       if (a.view) ui->view(*a.view);
       if (a.reset) ui->reset();
@@ -949,7 +1037,7 @@ void runViewer(const ViewerConfig& config) {
     }
     glfwSwapBuffers(win);
     if (config.exitAfterFirstFrame && player.done() && quality.full() && !redraw && !wantIdle &&
-        !waitLoad && !loader.busy())
+        !waitLoad && !loader.busy() && !shown.derived->busy())
       break;
     if (!player.done() || redraw || !quality.full() || loader.busy())
       glfwPollEvents();

@@ -10,7 +10,8 @@ add_dependencies(easel_cli_tests easel)
 
 # The viewer's GL-free parts: standard views, the progressive quality ladder, scripted input,
 # the camera interaction, the transfer-function editor's model, the file browser's model.
-easel_add_test(NAME easel_viewer_tests SOURCES viewer_test.cpp tf_editor_test.cpp scene_edits_test.cpp tf_editor_2d_test.cpp file_browser_test.cpp crop_gizmo_test.cpp LIBS easel_viewer LABELS unit)
+easel_add_test(NAME easel_viewer_tests SOURCES viewer_test.cpp tf_editor_test.cpp scene_edits_test.cpp tf_editor_2d_test.cpp file_browser_test.cpp crop_gizmo_test.cpp
+  derived_data_task_test.cpp LIBS easel_viewer LABELS unit)
 
 # The DICOM series picker's model, on series written at test time (vtk-dicom's writer), and the
 # viewer opening one of two series of a folder (under xvfb-run).

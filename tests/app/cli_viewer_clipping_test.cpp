@@ -39,7 +39,7 @@ double maxError(const std::string& a, const std::string& b) {
 
 TEST(CliViewerClipping, CropBoxPlaneAndHandleDragCutThePictureAsTheHeadlessPathDoes) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
-  // The torso phantom spans about +-190 mm in x and y: the box keeps its right half (x < 0 is
+  // The torso phantom spans +-64 mm: the box keeps its right half (x < 0 is
   // the patient's right), the drag then pulls the box's max-x face in.
   const std::string script = writeFile("vc-events.json", R"([
     {"type": "idle"},
