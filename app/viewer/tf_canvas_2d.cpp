@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/viewer/tf_panel_drawing.h"
 #include "data/error.h"
 #include "data/joint_histogram.h"
 #include "data/value_gradient_histogram.h"
@@ -18,20 +19,6 @@ namespace {
 
 // Coarse enough to count quickly and to draw as one rectangle per bin.
 constexpr int kDensityBins = 64;
-
-ImU32 colourOf(const glm::dvec3& c, double alpha) {
-  return IM_COL32(int(std::clamp(c.r, 0.0, 1.0) * 255.0), int(std::clamp(c.g, 0.0, 1.0) * 255.0),
-                  int(std::clamp(c.b, 0.0, 1.0) * 255.0), int(std::clamp(alpha, 0.0, 1.0) * 255.0));
-}
-
-template <class F>
-void attempt(F&& edit, TfEditorSectionResult& r) {
-  try {
-    edit();
-  } catch (const Error& e) {
-    r.error = e.what();
-  }
-}
 
 // The histogram the canvas draws behind, recounted only for another volume or other axes.
 const TfDensityImage& density(const Volume* v, WidgetAxes axes, TfDensityImage& d) {

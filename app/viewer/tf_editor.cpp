@@ -63,13 +63,7 @@ int TfEditor::addWidget(WidgetShape shape, double value, double opacity) {
     default:  // ramp, box
       n.p = {value - 0.5 * w, value + 0.5 * w, 0.0, 0.0};
   }
-  n.opacity = std::clamp(opacity, 0.0, 1.0);
-  n.colour = newColour();
-  n.z = newZ();
-  std::vector<Widget> widgets = tf().widgets();
-  widgets.push_back(n);
-  commit(std::move(widgets));
-  return int(tf().widgets().size()) - 1;
+  return appendWidget(std::move(n), opacity);
 }
 
 void TfEditor::move(int i, double dValue, double dOpacity) {

@@ -82,13 +82,7 @@ int TfEditor2D::addWidget(WidgetShape shape, double x, double y, double opacity)
     default:  // triangle
       n.p = {x, 0.5 * w, y - 0.5 * h, y + 0.5 * h};
   }
-  n.opacity = std::clamp(opacity, 0.0, 1.0);
-  n.colour = newColour();
-  n.z = newZ();
-  std::vector<Widget> widgets = tf().widgets();
-  widgets.push_back(n);
-  commit(std::move(widgets));
-  return int(tf().widgets().size()) - 1;
+  return appendWidget(std::move(n), opacity);
 }
 
 void TfEditor2D::move(int i, double dx, double dy) {

@@ -60,6 +60,16 @@ int TfEditorBase::newZ() const {
   return z;
 }
 
+int TfEditorBase::appendWidget(Widget w, double opacity) {
+  w.opacity = std::clamp(opacity, 0.0, 1.0);
+  w.colour = newColour();
+  w.z = newZ();
+  std::vector<Widget> widgets = tf_.widgets();
+  widgets.push_back(std::move(w));
+  commit(std::move(widgets));
+  return int(tf_.widgets().size()) - 1;
+}
+
 std::vector<int> TfEditorBase::topmostFirst() const {
   const auto& w = tf_.widgets();
   std::vector<int> order(w.size());

@@ -90,6 +90,8 @@ class TfEditorBase {
   // A new widget's colour (after its index) and stacking order (on top).
   glm::dvec3 newColour() const;
   int newZ() const;
+  // Adds `w` on top with the next colour and `opacity` (clamped to [0, 1]); returns its index.
+  int appendWidget(Widget w, double opacity);
   // Widget indices, topmost first (higher z, then later in the list): the order hits test in.
   std::vector<int> topmostFirst() const;
 

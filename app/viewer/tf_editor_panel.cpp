@@ -9,6 +9,7 @@
 
 #include "app/viewer/tf_canvas_2d.h"
 #include "app/viewer/tf_editor.h"
+#include "app/viewer/tf_panel_drawing.h"
 #include "data/error.h"
 #include "data/volume_histograms.h"
 #include "tf/labels.h"
@@ -17,21 +18,6 @@
 namespace easel {
 
 namespace {
-
-ImU32 colourOf(const glm::dvec3& c, double alpha) {
-  return IM_COL32(int(std::clamp(c.r, 0.0, 1.0) * 255.0), int(std::clamp(c.g, 0.0, 1.0) * 255.0),
-                  int(std::clamp(c.b, 0.0, 1.0) * 255.0), int(std::clamp(alpha, 0.0, 1.0) * 255.0));
-}
-
-// Runs an edit; an Error (a function that would not validate) leaves the function as it was.
-template <class F>
-void attempt(F&& edit, TfEditorSectionResult& r) {
-  try {
-    edit();
-  } catch (const Error& e) {
-    r.error = e.what();
-  }
-}
 
 // The 1D canvas: value along x, opacity up.
 void drawCanvas1D(TfEditor& ed, const Volume* volume, TfEditorPanelState& s,

@@ -11,12 +11,10 @@
 
 #include "data/image.h"
 #include "data/io/load_volume.h"
-#include "tests/app/cli_run.h"
+#include "tests/app/cli_view.h"
 
 namespace easel::test {
 namespace {
-
-bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
 
 // The air-pocket phantom (small) with the repository's "air near blood" function.
 std::string airScene() {
@@ -29,28 +27,13 @@ std::string airScene() {
 }
 
 std::string view(const std::string& scene, const std::string& script, const std::string& name) {
-  const auto out = scratch(name + ".log");
-  const std::string cmd = "EASEL_CONFIG_DIR=" + scratch(name + "-config").string() +
-                          " timeout 180 xvfb-run -a -s '-screen 0 640x480x24' " + EASEL_EXE +
-                          " view " + scene + " --size 64x64 --script " + script +
-                          " --exit --save-scene " + scratch(name + "-session.json").string() +
-                          " > " + out.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::stringstream text;
-  text << std::ifstream(out).rdbuf();
-  EXPECT_EQ(rc, 0) << text.str();
-  return text.str();
-}
-
-double maxError(const std::string& a, const std::string& b) {
-  return compareImages(readImage(scratch(a)), readImage(scratch(b))).maxError;
+  return viewWithScript(scene, script, name,
+                        " --size 64x64 --exit --save-scene " +
+                            scratch(name + "-session.json").string());
 }
 
 void expectSessionRendersAsShown(const std::string& name, const std::string& shot) {
-  const CliRun r = easel("render " + scratch(name + "-session.json").string() +
-                         " --size 64x64 -o " + scratch(name + "-headless.png").string());
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_LE(maxError(name + "-headless.png", shot), 1.0 / 255.0);
+  test::expectSessionRendersAsShown(name, shot, "64x64");
 }
 
 TEST(CliFeatureControls, ConditionsAreAnUndoableEditAndBadRulesChangeNothing) {

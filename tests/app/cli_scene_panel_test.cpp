@@ -10,12 +10,10 @@
 
 #include "data/image.h"
 #include "data/io/load_volume.h"
-#include "tests/app/cli_run.h"
+#include "tests/app/cli_view.h"
 
 namespace easel::test {
 namespace {
-
-bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
 
 // Two torso phantoms side by side and an opaque octahedron between them (OBJ written here).
 std::string fusedScene() {
@@ -33,31 +31,15 @@ std::string fusedScene() {
     "meshes": [{"file": ")" + obj.string() + R"(", "color": [0.9, 0.6, 0.3, 1.0]}]})");
 }
 
-// Runs `easel view SCENE --script SCRIPT --exit --save-scene SESSION` under xvfb; its output.
+// `easel view SCENE --script SCRIPT --exit --save-scene NAME-session.json` at 64x64.
 std::string view(const std::string& scene, const std::string& script, const std::string& name) {
-  const auto out = scratch(name + ".log");
-  const std::string cmd = "EASEL_CONFIG_DIR=" + scratch(name + "-config").string() +
-                          " timeout 180 xvfb-run -a -s '-screen 0 640x480x24' " + EASEL_EXE +
-                          " view " + scene + " --size 64x64 --frame-log --script " + script +
-                          " --exit --save-scene " + scratch(name + "-session.json").string() +
-                          " > " + out.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::stringstream text;
-  text << std::ifstream(out).rdbuf();
-  EXPECT_EQ(rc, 0) << text.str();
-  return text.str();
+  return viewWithScript(scene, script, name,
+                        " --size 64x64 --frame-log --exit --save-scene " +
+                            scratch(name + "-session.json").string());
 }
 
-double maxError(const std::string& a, const std::string& b) {
-  return compareImages(readImage(scratch(a)), readImage(scratch(b))).maxError;
-}
-
-// The saved session rendered headless against the window's last screenshot.
 void expectSessionRendersAsShown(const std::string& name, const std::string& shot) {
-  const CliRun r = easel("render " + scratch(name + "-session.json").string() +
-                         " --size 64x64 -o " + scratch(name + "-headless.png").string());
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_LE(maxError(name + "-headless.png", shot), 1.0 / 255.0);
+  test::expectSessionRendersAsShown(name, shot, "64x64");
 }
 
 TEST(CliScenePanel, EditsChangeTheFrameAndTheSessionRendersThemHeadless) {

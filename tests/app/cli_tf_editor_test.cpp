@@ -10,32 +10,17 @@
 
 #include "data/image.h"
 #include "data/io/load_volume.h"
-#include "tests/app/cli_run.h"
+#include "tests/app/cli_view.h"
 
 namespace easel::test {
 namespace {
 
-bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
-
-// Runs `easel view INPUT --size 64x64 --script SCRIPT [--exit]` under xvfb; its output.
+// Runs `easel view INPUT --size 64x64 --frame-log --script SCRIPT [--exit]` under xvfb.
 std::string view(const std::string& input, const std::string& script, const std::string& log,
                  bool exitAtEnd = true, const std::string& options = "") {
-  const auto config = scratch(log + "-config");
-  std::filesystem::remove_all(config);
-  const auto out = scratch(log + ".log");
-  const std::string cmd = "EASEL_CONFIG_DIR=" + config.string() +
-                          " timeout 120 xvfb-run -a -s '-screen 0 640x480x24' " + EASEL_EXE +
-                          " view " + input + " --size 64x64 --frame-log --script " + script +
-                          (exitAtEnd ? " --exit" : "") + options + " > " + out.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::stringstream text;
-  text << std::ifstream(out).rdbuf();
-  EXPECT_EQ(rc, 0) << text.str();
-  return text.str();
-}
-
-double maxError(const std::string& a, const std::string& b) {
-  return compareImages(readImage(scratch(a)), readImage(scratch(b))).maxError;
+  return viewWithScript(input, script, log,
+                        " --size 64x64 --frame-log" + std::string(exitAtEnd ? " --exit" : "") +
+                            options);
 }
 
 TEST(CliTfEditor, DragChangesTheFrameUndoRestoresItAndTheSavedFunctionRendersHeadless) {

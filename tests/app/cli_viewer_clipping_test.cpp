@@ -11,31 +11,10 @@
 
 #include "data/image.h"
 #include "data/io/load_volume.h"
-#include "tests/app/cli_run.h"
+#include "tests/app/cli_view.h"
 
 namespace easel::test {
 namespace {
-
-bool haveXvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
-
-std::string view(const std::string& input, const std::string& script, const std::string& name) {
-  const auto out = scratch(name + ".log");
-  const std::string cmd = "EASEL_CONFIG_DIR=" + scratch(name + "-config").string() +
-                          " timeout 180 xvfb-run -a -s '-screen 0 640x480x24' " + EASEL_EXE +
-                          " view " + input + " --size 96x96 --script " +
-                          script + " --exit --save-scene " +
-                          scratch(name + "-session.json").string() + " > " + out.string() +
-                          " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::stringstream text;
-  text << std::ifstream(out).rdbuf();
-  EXPECT_EQ(rc, 0) << text.str();
-  return text.str();
-}
-
-double maxError(const std::string& a, const std::string& b) {
-  return compareImages(readImage(scratch(a)), readImage(scratch(b))).maxError;
-}
 
 TEST(CliViewerClipping, CropBoxPlaneAndHandleDragCutThePictureAsTheHeadlessPathDoes) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
@@ -54,7 +33,9 @@ TEST(CliViewerClipping, CropBoxPlaneAndHandleDragCutThePictureAsTheHeadlessPathD
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-vc-plane.png"},
     {"type": "crop_box", "min": [5, 0, 0], "max": [1, 0, 0]}])");
-  const std::string log = view("phantom:torso", script, "vc");
+  const std::string log =
+      viewWithScript("phantom:torso", script, "vc",
+                     " --size 96x96 --exit --save-scene " + scratch("vc-session.json").string());
   EXPECT_GT(maxError("vc-box.png", "vc-full.png"), 0.05);
   EXPECT_GT(maxError("vc-dragged.png", "vc-box.png"), 0.05);
   EXPECT_GT(maxError("vc-plane.png", "vc-dragged.png"), 0.05);
@@ -67,10 +48,7 @@ TEST(CliViewerClipping, CropBoxPlaneAndHandleDragCutThePictureAsTheHeadlessPathD
   EXPECT_LT(maxX, -5.0) << box.dump();  // the face moved from 0 towards -x
   EXPECT_EQ(session.at("render").at("clip_planes").size(), 1u);
 
-  const CliRun r = easel("render " + scratch("vc-session.json").string() + " --size 96x96 -o " +
-                         scratch("vc-headless.png").string());
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_LE(maxError("vc-headless.png", "vc-plane.png"), 1.0 / 255.0);
+  expectSessionRendersAsShown("vc", "vc-plane.png", "96x96");
 }
 
 }  // namespace
