@@ -24,8 +24,8 @@ bool boxControls(Clipping& c, const Bounds& bounds, ClipSectionResult& r) {
   if (!c.cropBox) return changed;
   CropBox& box = *c.cropBox;
   const char* names[3] = {"x (R-L) mm", "y (A-P) mm", "z (I-S) mm"};
-  const double span = std::max({bounds.max.x - bounds.min.x, bounds.max.y - bounds.min.y,
-                                bounds.max.z - bounds.min.z, 1.0});
+  const double span = std::max(
+      {bounds.max.x - bounds.min.x, bounds.max.y - bounds.min.y, bounds.max.z - bounds.min.z, 1.0});
   for (int a = 0; a < 3; ++a) {
     float lo = float(box.min[a]), hi = float(box.max[a]);
     if (ImGui::DragFloatRange2(names[a], &lo, &hi, float(span / 400.0), float(bounds.min[a]),

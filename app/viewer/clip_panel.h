@@ -11,7 +11,7 @@ namespace easel {
 
 struct ClipControls {
   Clipping* clipping = nullptr;
-  Bounds bounds;              // the scene's world bounds: a new box or plane starts from them
+  Bounds bounds;                // the scene's world bounds: a new box or plane starts from them
   bool* showHandles = nullptr;  // draw and grab the crop box's handles in the view
   bool open = false;            // open the collapsed section (scripts)
 };

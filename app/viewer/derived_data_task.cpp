@@ -30,8 +30,8 @@ bool DerivedDataTask::start(const Volume& volume, Request request, NmdCache& cac
         throw Error(request.where + ": " + e.what());
       }
       if (request.reconstruction == Reconstruction::BoundaryAware) {
-        const std::string name = request.tf.name().empty() ? "the transfer function"
-                                                           : "'" + request.tf.name() + "'";
+        const std::string name =
+            request.tf.name().empty() ? "the transfer function" : "'" + request.tf.name() + "'";
         r.boundary = computeBoundaryAware(volume, request.tf, request.tableSize,
                                           request.where + ": " + name);
       }
@@ -46,8 +46,7 @@ bool DerivedDataTask::start(const Volume& volume, Request request, NmdCache& cac
 }
 
 std::optional<DerivedDataTask::Result> DerivedDataTask::take() {
-  if (!future_.valid() ||
-      future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+  if (!future_.valid() || future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
     return std::nullopt;
   Result r = future_.get();
   r.cancelled = cancelled_;

@@ -52,8 +52,7 @@ void reconstructionControls(RenderSettings& s, FeatureSectionResult& r) {
   if (!(b == kept)) r.changed = true;
 }
 
-void conditionControls(const TransferFunction& tf, FeaturePanelState& st,
-                       FeatureSectionResult& r) {
+void conditionControls(const TransferFunction& tf, FeaturePanelState& st, FeatureSectionResult& r) {
   // The draft follows the function whenever the function changes (an undo, a load, a preset).
   if (!(tf.conditions == st.from)) {
     st.from = st.draft = tf.conditions;
@@ -98,8 +97,9 @@ FeatureSectionResult drawFeatureSection(FeatureControls& c, FeaturePanelState& s
   reconstructionControls(*c.settings, r);
   ImGui::Separator();
   if (c.function->labels().empty())
-    ImGui::TextWrapped("spatial conditions: the function has no labelled widgets (label one in "
-                       "the transfer-function editor)");
+    ImGui::TextWrapped(
+        "spatial conditions: the function has no labelled widgets (label one in "
+        "the transfer-function editor)");
   else
     conditionControls(*c.function, st, r);
   return r;

@@ -13,13 +13,13 @@
 namespace easel {
 
 struct FeatureControls {
-  RenderSettings* settings = nullptr;         // the scene's full-quality settings
+  RenderSettings* settings = nullptr;          // the scene's full-quality settings
   const TransferFunction* function = nullptr;  // what the rules are parsed against
   bool open = false;                           // open the collapsed section (scripts)
 };
 
 struct FeaturePanelState {
-  std::string rules;       // the rules being edited, as text
+  std::string rules;        // the rules being edited, as text
   SpatialConditions draft;  // and the other settings
   SpatialConditions from;   // the function's conditions the draft was last filled from
 };

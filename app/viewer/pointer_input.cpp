@@ -21,8 +21,8 @@ void PointerInput::press(double x, double y) {
 
 void PointerInput::move(double x, double y) {
   if (face_ && clipping_->cropBox && ui_) {
-    const CropBox moved = dragCropFace(ui_->camera(), width_, height_, *clipping_->cropBox,
-                                       *face_, glm::dvec2(x, y) - last_, within_);
+    const CropBox moved = dragCropFace(ui_->camera(), width_, height_, *clipping_->cropBox, *face_,
+                                       glm::dvec2(x, y) - last_, within_);
     last_ = {x, y};
     if (!(moved == *clipping_->cropBox)) {
       *clipping_->cropBox = moved;

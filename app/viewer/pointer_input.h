@@ -2,9 +2,8 @@
 // Where the left button's drags go (GL-free, so scripts and tests drive what the mouse does):
 // onto a crop-box face handle under the pointer when the handles are shown (the face follows
 // the pointer, app/viewer/crop_gizmo.h), else to the camera (app/viewer/interaction.h).
-#include <optional>
-
 #include <glm/vec2.hpp>
+#include <optional>
 
 #include "app/viewer/crop_gizmo.h"
 #include "app/viewer/interaction.h"

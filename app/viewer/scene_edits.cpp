@@ -90,8 +90,9 @@ void SceneEdits::apply(FusedJob& job) const {
   for (const MeshEdit& m : meshes_)
     if (m.visible) job.meshes.push_back({m.drawn(), m.colour, m.name});
   if (job.volumes.empty())
-    throw Error("every volume is hidden: a scene of opaque meshes only is not drawn (show a "
-                "volume, or make a mesh translucent)");
+    throw Error(
+        "every volume is hidden: a scene of opaque meshes only is not drawn (show a "
+        "volume, or make a mesh translucent)");
 }
 
 void SceneEdits::apply(HybridJob& job) const {

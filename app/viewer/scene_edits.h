@@ -9,12 +9,11 @@
 // that order) about the object's centre as loaded, applied after the scene's own transform.
 // A volume's edit moves its voxel-to-world matrix; a mesh's is applied to a copy of its
 // positions, a new Mesh, so the renderers' uploads (kept per mesh) see a new mesh.
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 
 #include "data/mesh.h"
 #include "data/volume.h"
@@ -32,9 +31,9 @@ struct ObjectPlacement {
 };
 
 struct VolumeEdit {
-  int entry = 0;       // index in the scene's volumes
-  std::string label;   // short, for the panel: "volumes[1] T2.nii.gz"
-  FusedVolume drawn;   // function, table and weight, as drawn while visible
+  int entry = 0;      // index in the scene's volumes
+  std::string label;  // short, for the panel: "volumes[1] T2.nii.gz"
+  FusedVolume drawn;  // function, table and weight, as drawn while visible
   Volume* data = nullptr;
   glm::dmat4 loadedVoxelToWorld{1.0}, loadedTransform{1.0};
   glm::dvec3 centre{0.0};

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 #include "app/viewer/condition_text.h"
@@ -19,6 +19,8 @@
 #include "app/viewer/recent_files.h"
 #include "app/viewer/scene_edits.h"
 #include "app/viewer/scene_panel.h"
+#include "app/viewer/script_player.h"
+#include "app/viewer/shown_scene.h"
 #include "app/viewer/tf_editor.h"
 #include "app/viewer/tf_editor_2d.h"
 #include "app/viewer/viewer_panel.h"
@@ -34,398 +36,6 @@
 namespace easel {
 
 namespace {
-
-const char kNoEditor[] =
-    "the transfer-function editor edits the 1D and 2D functions of single-volume scenes (without "
-    "vessel shifts) and the 1D functions of fused and hybrid scenes; this scene has none to "
-    "edit";
-
-// Replays a script one event per frame (a drag one step per frame, a widget drag too), so each
-// event is drawn as a user's input would be.
-class ScriptPlayer {
- public:
-  explicit ScriptPlayer(std::vector<ScriptEvent> events) : events_(std::move(events)) {}
-  bool done() const { return next_ >= events_.size(); }
-  // Applies the next step; returns the events the loop handles itself (idle, screenshot, key,
-  // open, the editor's other events, answer), or null. `editor` is null where the scene has
-  // none.
-  const ScriptEvent* step(ViewerInteraction& ui, PointerInput& pointer, ProgressiveQuality& quality,
-                          TfEditor* editor) {
-    if (done()) return nullptr;
-    const ScriptEvent& e = events_[next_];
-    switch (e.type) {
-      case ScriptEvent::Type::TfDrag: {
-        if (!editor) {
-          std::fprintf(stderr, "easel: error: %s: tf_drag: %s\n", e.where.c_str(), kNoEditor);
-          break;
-        }
-        try {
-          if (dragStep_ == 0) editor->beginDrag();
-          ++dragStep_;
-          const bool vertical = e.handle == "top" || e.handle == "bottom";
-          if (e.point >= 0)
-            editor->movePoint(e.widget, e.point, e.to.x / e.steps, e.to.y / e.steps);
-          else if (e.handle == "body")
-            editor->move(e.widget, e.to.x / e.steps, e.to.y / e.steps);
-          else
-            editor->resize(e.widget,
-                           e.handle == "left"    ? TfHandle::LeftEdge
-                           : e.handle == "right" ? TfHandle::RightEdge
-                           : e.handle == "top"   ? TfHandle::TopEdge
-                                                 : TfHandle::BottomEdge,
-                           (vertical ? e.to.y : e.to.x) / e.steps);
-          if (dragStep_ < e.steps) return nullptr;
-        } catch (const Error& err) {
-          std::fprintf(stderr, "easel: error: %s: tf_drag: %s\n", e.where.c_str(), err.what());
-        }
-        editor->endDrag();
-        dragStep_ = 0;
-        break;
-      }
-      case ScriptEvent::Type::Drag: {
-        if (dragStep_ == 0) pointer.press(e.from.x, e.from.y);
-        ++dragStep_;
-        const double t = double(dragStep_) / e.steps;
-        pointer.move(e.from.x + t * (e.to.x - e.from.x), e.from.y + t * (e.to.y - e.from.y));
-        if (dragStep_ < e.steps) return nullptr;
-        pointer.release();
-        dragStep_ = 0;
-        break;
-      }
-      case ScriptEvent::Type::CropDrag: {  // a drag that starts on the face's handle
-        if (dragStep_ == 0) {
-          const auto at = pointer.handleOnScreen(CropFace(e.widget));
-          if (!at) {
-            std::fprintf(stderr, "easel: error: %s: crop_drag: no crop box handle %s in view\n",
-                         e.where.c_str(), e.text.c_str());
-            break;
-          }
-          dragFrom_ = *at;
-          pointer.press(at->x, at->y);
-        }
-        ++dragStep_;
-        const double t = double(dragStep_) / e.steps;
-        pointer.move(dragFrom_.x + t * e.to.x, dragFrom_.y + t * e.to.y);
-        if (dragStep_ < e.steps) return nullptr;
-        pointer.release();
-        dragStep_ = 0;
-        break;
-      }
-      case ScriptEvent::Type::Scroll:
-        ui.scroll(e.value);
-        break;
-      case ScriptEvent::Type::View:
-        ui.view(*standardViewFromName(e.text));
-        break;
-      case ScriptEvent::Type::TargetMs:
-        quality.setTargetMs(e.value);
-        break;
-      case ScriptEvent::Type::Wait:
-        std::this_thread::sleep_for(std::chrono::duration<double>(e.value));
-        break;
-      default:
-        ++next_;
-        return &e;
-    }
-    ++next_;
-    return nullptr;
-  }
-
- private:
-  std::vector<ScriptEvent> events_;
-  std::size_t next_ = 0;
-  glm::dvec2 dragFrom_{0.0};
-  int dragStep_ = 0;
-};
-
-// The scene on screen and the raycaster that draws it (a new one per scene: its textures and
-// programs belong to the scene's volume and functions).
-struct Shown {
-  ViewerScene scene;
-  std::unique_ptr<GpuRaycaster> raycaster;
-  std::unique_ptr<FusedRaycaster> fusedRaycaster;
-  std::unique_ptr<ABufferRenderer> abuffer;
-  ABufferOptions abufferOptions;
-  ABufferStats abufferStats;
-  RenderSettings full;  // the scene's quality; the job's settings hold the current rung's
-  // The transfer-function editor of a single-volume scene with a 1D function (null otherwise:
-  // kNoEditor says why), and the editor revision the job's table was baked from.
-  std::unique_ptr<TfEditor> editor;
-  std::uint64_t bakedRevision = 0;
-  // Fused and hybrid scenes: the scene panel's edits, and one editor per volume with a 1D
-  // function; `editor` holds the edited volume's (editorVolume), the others wait in `parked`.
-  std::unique_ptr<SceneEdits> edits;
-  SceneEdits applied;  // the edits last drawn: what an edit that cannot be drawn returns to
-  std::vector<std::unique_ptr<TfEditor>> parked;
-  int editorVolume = -1;
-  bool conditionsEdited = false;  // the frame's function has new conditions (no editor)
-  // Single-volume scenes: the meta-data an edit needs, derived off the render thread. Last, so
-  // it is destroyed (waiting for a running derivation) before the volume it reads.
-  std::unique_ptr<DerivedDataTask> derived = std::make_unique<DerivedDataTask>();
-  bool dirtyEditor() const {
-    if (editor && editor->dirty()) return true;
-    return std::any_of(parked.begin(), parked.end(), [](const auto& e) { return e && e->dirty(); });
-  }
-  RenderSettings& settings() {
-    if (scene.hybrid) return scene.hybrid->job.fused.settings;
-    return scene.fused ? scene.fused->job.settings : scene.single->job.settings;
-  }
-  Camera& camera() {
-    if (scene.hybrid) return scene.hybrid->job.fused.camera;
-    return scene.fused ? scene.fused->job.camera : scene.single->job.camera;
-  }
-  Bounds bounds() const {
-    if (scene.hybrid) return fusedWorldBounds(scene.hybrid->loaded.job);
-    return scene.fused ? fusedWorldBounds(scene.fused->job) : scene.single->volume->worldBounds();
-  }
-  const Scene& source() const {
-    if (scene.hybrid) return scene.hybrid->loaded.scene;
-    return scene.fused ? scene.fused->scene : scene.single->scene;
-  }
-  Image draw(double* ms) {
-    if (scene.hybrid) {
-      Image img = abuffer->render(scene.hybrid->job, abufferOptions, &abufferStats);
-      *ms = abufferStats.totalMilliseconds();
-      return img;
-    }
-    if (scene.fused) {
-      FusedStats stats;
-      Image img = fusedRaycaster->render(scene.fused->job, &stats);
-      *ms = stats.dispatchMilliseconds;
-      return img;
-    }
-    RaycastStats stats;
-    Image img = raycaster->render(scene.single->job, &stats);
-    *ms = stats.dispatchMilliseconds;
-    return img;
-  }
-};
-
-// The scene panel's edits of a fused or hybrid scene as loaded, and an editor for each volume
-// whose function is 1D (the first such one is edited).
-void startSceneEdits(Shown& s) {
-  FusedFrame& frame = s.scene.hybrid ? s.scene.hybrid->loaded : *s.scene.fused;
-  FusedJob loaded = s.scene.hybrid ? s.scene.hybrid->job.fused : frame.job;
-  std::vector<double> opacities;
-  if (s.scene.hybrid) {
-    loaded.meshes.clear();
-    for (const TranslucentMesh& m : s.scene.hybrid->job.meshes) {
-      loaded.meshes.push_back({m.mesh, glm::dvec3(m.colour), m.name});
-      opacities.push_back(m.colour.a);
-    }
-  }
-  std::vector<Volume*> volumes;
-  for (const auto& v : frame.volumes) volumes.push_back(v.get());
-  s.edits = std::make_unique<SceneEdits>(frame.scene, loaded, volumes, opacities);
-  s.applied = *s.edits;
-  for (const VolumeEdit& v : s.edits->volumes()) {
-    std::unique_ptr<TfEditor> editor;
-    if (!v.drawn.tf.is2D()) {
-      const ValueRange r = v.data->valueRange();
-      editor = std::make_unique<TfEditor>(v.drawn.tf, glm::dvec2(r.min, r.max));
-    }
-    s.parked.push_back(std::move(editor));
-  }
-  for (std::size_t i = 0; i < s.parked.size(); ++i)
-    if (s.parked[i]) {
-      s.editor = std::move(s.parked[i]);
-      s.editorVolume = int(i);
-      break;
-    }
-}
-
-// Shows volume i's function in the editor (the current one is parked with its undo history).
-void editVolume(Shown& s, int i) {
-  if (!s.edits || i == s.editorVolume || i < 0 || i >= int(s.parked.size()) || !s.parked[i])
-    return;
-  if (s.editorVolume >= 0) s.parked[std::size_t(s.editorVolume)] = std::move(s.editor);
-  s.editor = std::move(s.parked[std::size_t(i)]);
-  s.editorVolume = i;
-  s.bakedRevision = s.editor->revision();  // its edits were applied while it was shown
-}
-
-// The scene panel's edits into the job drawn; a scene whose meshes become translucent (or all
-// opaque again) moves to the A-buffer renderer (or back), so the window draws what `easel
-// render` draws for the saved session. An edit that cannot be drawn throws easel::Error.
-void applySceneEdits(Shown& s) {
-  const SceneEdits& edits = *s.edits;
-  if (edits.translucent() && s.scene.fused) {
-    auto h = std::make_unique<HybridFrame>();
-    h->loaded = std::move(*s.scene.fused);
-    h->job.fused = h->loaded.job;
-    edits.apply(h->job);
-    h->job.checkSupported();
-    s.scene.hybrid = std::move(h);
-    s.scene.fused.reset();
-    s.fusedRaycaster.reset();
-    s.abuffer = std::make_unique<ABufferRenderer>();
-    return;
-  }
-  if (!edits.translucent() && s.scene.hybrid) {
-    FusedJob job = s.scene.hybrid->job.fused;
-    edits.apply(job);
-    job.checkSupported();
-    auto f = std::make_unique<FusedFrame>(std::move(s.scene.hybrid->loaded));
-    f->job = std::move(job);
-    s.scene.fused = std::move(f);
-    s.scene.hybrid.reset();
-    s.abuffer.reset();
-    s.fusedRaycaster = std::make_unique<FusedRaycaster>();
-    return;
-  }
-  if (s.scene.hybrid) {
-    HybridJob job = s.scene.hybrid->job;
-    edits.apply(job);
-    job.checkSupported();
-    s.scene.hybrid->job = std::move(job);
-  } else {
-    FusedJob job = s.scene.fused->job;
-    edits.apply(job);
-    job.checkSupported();
-    s.scene.fused->job = std::move(job);
-  }
-}
-
-Shown show(ViewerScene scene, int width, int height) {
-  Shown s;
-  s.scene = std::move(scene);
-  if (s.scene.hybrid)
-    s.abuffer = std::make_unique<ABufferRenderer>();
-  else if (s.scene.fused)
-    s.fusedRaycaster = std::make_unique<FusedRaycaster>();
-  else
-    s.raycaster = std::make_unique<GpuRaycaster>();
-  s.full = s.settings();
-  s.full.width = width;
-  s.full.height = height;
-  if (Frame* f = s.scene.single.get(); f && !f->job.vesselShift.field) {
-    const ValueRange r = f->volume->valueRange();
-    if (f->transferFunction.is2D())
-      s.editor = std::make_unique<TfEditor2D>(f->transferFunction,
-                                              canvasFor(*f->volume, f->transferFunction));
-    else
-      s.editor = std::make_unique<TfEditor>(f->transferFunction, glm::dvec2(r.min, r.max));
-  }
-  if (!s.scene.single) startSceneEdits(s);
-  return s;
-}
-
-// Whether drawing `tf` with this reconstruction needs meta-data derived from the whole volume.
-bool needsDerived(const TransferFunction& tf, Reconstruction r) {
-  return !tf.conditions.empty() || r == Reconstruction::BoundaryAware;
-}
-
-// Starts deriving for `tf` (false while a derivation runs: the caller asks again later).
-bool startDerived(Shown& s, TransferFunction tf, Reconstruction r, std::uint64_t tag) {
-  Frame& f = *s.scene.single;
-  return s.derived->start(*f.volume, {std::move(tf), r, s.full.tfTableSize, f.scene.path, tag},
-                          f.nmdCache);
-}
-
-// Rebakes the frame's table when the editor's function changed; true then. An edit the frame
-// cannot draw (its spatial conditions name a label no widget has any more) is undone and
-// reported (easel::Error).
-bool applyEditor(Shown& shown) {
-  if (!shown.editor || shown.editor->revision() == shown.bakedRevision) return false;
-  if (shown.edits) {  // a fused or hybrid scene: the edited volume's function
-    VolumeEdit& v = shown.edits->volumes().at(std::size_t(shown.editorVolume));
-    const FusedVolume kept = v.drawn;
-    try {
-      v.drawn.tf = shown.editor->tf();
-      v.drawn.opacityUnitDistance = v.drawn.tf.opacityUnitDistance;
-      v.drawn.lut = v.drawn.tf.bake(shown.full.tfTableSize);
-      applySceneEdits(shown);
-    } catch (const Error& e) {
-      v.drawn = kept;
-      shown.editor->endDrag();
-      shown.editor->undo();
-      shown.bakedRevision = shown.editor->revision();
-      applySceneEdits(shown);
-      throw Error(std::string("the transfer-function edit was undone: ") + e.what());
-    }
-    shown.bakedRevision = shown.editor->revision();
-    return true;
-  }
-  Frame& f = *shown.scene.single;
-  if (needsDerived(shown.editor->tf(), shown.full.reconstruction)) {
-    // Off the render thread; the frame keeps its function until installDerived. While one
-    // derivation runs this is asked again each frame, and the latest edit goes next.
-    startDerived(shown, shown.editor->tf(), shown.full.reconstruction, shown.editor->revision());
-    return false;
-  }
-  auto apply = [&] {
-    f.transferFunction = shown.editor->tf();
-    setTransferFunction(f.job, f.transferFunction);
-    updateConditions(f);
-    f.job.checkSupported();
-    shown.bakedRevision = shown.editor->revision();
-  };
-  try {
-    apply();
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    shown.editor->endDrag();
-    shown.editor->undo();
-    apply();
-    throw Error("the transfer-function edit was undone: " + what);
-  }
-  return true;
-}
-
-// The session as a scene `easel render` reproduces: the scene with the window's camera, full
-// settings and the panel's control values.
-void saveSession(const Shown& shown, const Camera& camera, const std::string& path) {
-  Scene session = shown.source();
-  session.camera = camera;
-  session.render = shown.full;
-  if (const Frame* f = shown.scene.single.get()) {
-    VolumeEntry& entry = session.volumes.at(std::size_t(f->entry));
-    if (entry.atlas.enabled) entry.atlas.deEmphasis = f->job.roi.deEmphasis;
-    if (entry.vesselShift.enabled) entry.vesselShift.strength = f->job.vesselShift.strength;
-    // An edited function goes into the scene itself (a saved TF file may change later).
-    if ((shown.editor && shown.editor->revision() != 0) || shown.conditionsEdited) {
-      const bool sceneTf = session.transferFunctions.count(entry.transferFunction) > 0;
-      const std::string name = sceneTf ? entry.transferFunction : std::string("edited");
-      session.transferFunctions[name] =
-          inlineSpec(shown.editor ? shown.editor->tf() : f->transferFunction);
-      entry.transferFunction = name;
-    }
-  }
-  if (shown.edits) {
-    shown.edits->writeTo(session);
-    // Each edited function goes into the scene under a name of its own: volumes may share one.
-    for (std::size_t i = 0; i < shown.edits->volumes().size(); ++i) {
-      const TfEditor* editor =
-          int(i) == shown.editorVolume ? shown.editor.get() : shown.parked[i].get();
-      if (!editor || editor->revision() == 0) continue;
-      const int entry = shown.edits->volumes()[i].entry;
-      const std::string name = "edited-volume-" + std::to_string(entry);
-      session.transferFunctions[name] = inlineSpec(editor->tf());
-      session.volumes.at(std::size_t(entry)).transferFunction = name;
-    }
-  }
-  saveScene(session, path);
-}
-
-// Saves the shown editor's function to `file` and every other unsaved one beside it
-// (FILE-volume-N.json, N the volume's scene entry); returns the files written.
-std::string saveEditors(Shown& s, const std::string& file) {
-  std::string written;
-  if (s.editor && (s.editor->dirty() || !s.edits)) {
-    s.editor->save(file);
-    written = file;
-  }
-  for (std::size_t i = 0; i < s.parked.size(); ++i) {
-    if (!s.parked[i] || !s.parked[i]->dirty()) continue;
-    const std::filesystem::path f = file;
-    const std::filesystem::path beside =
-        f.parent_path() / (f.stem().string() + "-volume-" +
-                           std::to_string(s.edits->volumes()[i].entry) + f.extension().string());
-    s.parked[i]->save(beside);
-    written += (written.empty() ? "" : ", ") + beside.string();
-  }
-  return written;
-}
 
 // The window's back buffer as shown (frame and panel), rows top first.
 Image readWindow(int width, int height) {
@@ -698,8 +308,7 @@ void runViewer(const ViewerConfig& config) {
       }
     } catch (const Error& e) {
       files.error = std::string("The spatial conditions were not applied: ") + e.what();
-      std::fprintf(stderr, "easel: error: the spatial conditions were not applied: %s\n",
-                   e.what());
+      std::fprintf(stderr, "easel: error: the spatial conditions were not applied: %s\n", e.what());
     }
   };
   // Boundary-aware reconstruction switched on or off in shown.full: off at once, on once its
@@ -717,7 +326,8 @@ void runViewer(const ViewerConfig& config) {
     }
     if (!startDerived(shown, f.transferFunction, wanted, shown.editor ? shown.bakedRevision : 0)) {
       files.error = "The meta-data of the last edit are still being derived; try again.";
-      std::fprintf(stderr, "easel: error: boundary-aware reconstruction: the meta-data of the "
+      std::fprintf(stderr,
+                   "easel: error: boundary-aware reconstruction: the meta-data of the "
                    "last edit are still being derived; try again\n");
     }
   };
@@ -808,8 +418,10 @@ void runViewer(const ViewerConfig& config) {
   // The reconstruction and conditions section's script events.
   auto featureEvent = [&](const ScriptEvent& e) {
     if (!shown.scene.single) {
-      std::fprintf(stderr, "easel: error: %s: reconstruction and conditions are controls of "
-                   "single-volume scenes\n", e.where.c_str());
+      std::fprintf(stderr,
+                   "easel: error: %s: reconstruction and conditions are controls of "
+                   "single-volume scenes\n",
+                   e.where.c_str());
       return;
     }
     if (e.type == ScriptEvent::Type::Reconstruction) {
@@ -839,9 +451,13 @@ void runViewer(const ViewerConfig& config) {
                               : volume     ? shown.edits->volumes().size()
                                            : shown.edits->meshes().size();
     if (std::size_t(e.index) >= count) {
-      std::fprintf(stderr, "easel: error: %s: the scene has %zu %s%s (scene panels are for fused "
-                   "and hybrid scenes)\n", e.where.c_str(), count, volume ? "volume" : "mesh",
-                   count == 1 ? "" : volume ? "s" : "es");
+      std::fprintf(stderr,
+                   "easel: error: %s: the scene has %zu %s%s (scene panels are for fused "
+                   "and hybrid scenes)\n",
+                   e.where.c_str(), count, volume ? "volume" : "mesh",
+                   count == 1 ? ""
+                   : volume   ? "s"
+                              : "es");
       return;
     }
     if (volume) {
@@ -929,7 +545,8 @@ void runViewer(const ViewerConfig& config) {
     const bool deriving = shown.derived->busy();
     if (wantIdle && quality.full() && !redraw && !deriving) wantIdle = false;
     const bool holding = (wantIdle && !quality.full()) || waitLoad || loader.busy() || deriving;
-    if (const ScriptEvent* e = holding ? nullptr : player.step(*ui, pointer, quality, shown.editor.get())) {
+    if (const ScriptEvent* e =
+            holding ? nullptr : player.step(*ui, pointer, quality, shown.editor.get())) {
       if (e->type == ScriptEvent::Type::Idle) wantIdle = true;
       if (e->type == ScriptEvent::Type::Screenshot) saveScreenshot(e->text);
       if (e->type == ScriptEvent::Type::Open) open(OpenRequest{e->text, e->series});
@@ -939,8 +556,7 @@ void runViewer(const ViewerConfig& config) {
       if (e->type == ScriptEvent::Type::CropBox || e->type == ScriptEvent::Type::ClipPlane)
         clipEvent(*e);
       if (e->type == ScriptEvent::Type::Panel && panel) panel->openSection(e->text);
-      if (e->type == ScriptEvent::Type::Conditions ||
-          e->type == ScriptEvent::Type::Reconstruction)
+      if (e->type == ScriptEvent::Type::Conditions || e->type == ScriptEvent::Type::Reconstruction)
         featureEvent(*e);
       if (e->type == ScriptEvent::Type::TfAdd || e->type == ScriptEvent::Type::Tf ||
           e->type == ScriptEvent::Type::Answer)
@@ -987,12 +603,11 @@ void runViewer(const ViewerConfig& config) {
       ClipControls clipControls{&shown.full.clipping, shown.bounds(), &cropHandles};
       FeatureControls featureControls{
           &shown.full, shown.scene.single ? &shown.scene.single->transferFunction : nullptr};
-      const PanelActions a =
-          panel->draw(lastMs, quality, shown.scene.single ? &shown.scene.single->job : nullptr,
-                      files, ui->camera(), shown.scene.hybrid ? &abuffer : nullptr, &tf,
-                      shown.edits ? &sceneControls : nullptr,
-                      shown.scene.single ? &featureControls : nullptr, &clipControls,
-                      pointer.grabbed());
+      const PanelActions a = panel->draw(
+          lastMs, quality, shown.scene.single ? &shown.scene.single->job : nullptr, files,
+          ui->camera(), shown.scene.hybrid ? &abuffer : nullptr, &tf,
+          shown.edits ? &sceneControls : nullptr, shown.scene.single ? &featureControls : nullptr,
+          &clipControls, pointer.grabbed());
       if (a.conditions) setConditions(*a.conditions);
       if (a.reconstructionChanged) reconstruct();
       if (a.editVolume >= 0) editVolume(shown, a.editVolume);
