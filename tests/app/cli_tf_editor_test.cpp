@@ -112,6 +112,44 @@ TEST(CliTfEditor, TwoDimensionalDragChangesTheFrameUndoRestoresItAndTheSavedFunc
   EXPECT_LE(maxError("tf2-before.png", "tf2-original.png"), 1.0 / 255.0);
 }
 
+// The 2D editor over two channels (the dual-energy phantom's 80 and 140 kV): an iodine ellipse
+// dragged and resized changes the picture, undo returns to it exactly, and the saved function
+// renders headless as the window drew it.
+TEST(CliTfEditor, TwoChannelDragChangesTheFrameAndTheSavedFunctionRenders) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const auto saved = scratch("tfc-saved.json");
+  std::filesystem::remove(saved);
+  const std::string scene = writeFile("tfc-scene.json", R"({"version": 1,
+    "volumes": [{"phantom": "dual-energy", "dims": [48, 48, 24], "seed": 3, "noise_hu": 10,
+                 "transfer_function": "two", "tf_channels": ["80 kV", "140 kV"]}],
+    "transfer_functions": {"two": {"file": ")" +
+                                    (sourceRoot() / "scenes/tf/dect-iodine-bone-2d.json").string() +
+                                    R"("}}})");
+  // Widget 5 is the 100 mg/ml bone ellipse, moved onto soft tissue and made taller.
+  const std::string script = writeFile("tfc-events.json", R"([
+    {"type": "tf", "command": "show"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfc-before.png"},
+    {"type": "tf_drag", "widget": 5, "by": [-150, -100], "steps": 3},
+    {"type": "tf_drag", "widget": 5, "by": [0, 40], "handle": "top", "steps": 2},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfc-dragged.png"},
+    {"type": "tf", "command": "save", "file": "cli-tfc-saved.json"},
+    {"type": "tf", "command": "undo"},
+    {"type": "tf", "command": "undo"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfc-undone.png"}])");
+  const std::string log = view(scene, script, "tfc");
+  EXPECT_EQ(log.find("easel: error"), std::string::npos) << log;
+  EXPECT_GT(maxError("tfc-before.png", "tfc-dragged.png"), 0.02) << log;
+  EXPECT_EQ(maxError("tfc-before.png", "tfc-undone.png"), 0.0);
+  ASSERT_TRUE(std::filesystem::exists(saved));
+  const CliRun h = easel("render " + scene + " --size 64x64 --tf " + saved.string() + " -o " +
+                         scratch("tfc-headless.png").string());
+  ASSERT_EQ(h.exitCode, 0) << h.output;
+  EXPECT_LE(maxError("tfc-dragged.png", "tfc-headless.png"), 1.0 / 255.0);
+}
+
 // A points widget (as imported functions have) edited point by point: one control point
 // dragged changes the picture, undo returns to it exactly, and the saved function renders
 // headless as the window drew it; a point added and one removed, and the combine rule set to
