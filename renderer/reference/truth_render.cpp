@@ -25,6 +25,10 @@ void check(const RenderJob& job) {
   if (!(job.settings.step > 0.0))
     throw Error("truth render: the render step must be positive, got " +
                 std::to_string(job.settings.step));
+  // Its rays are not cut: an error figure against it would count the cut as error.
+  if (job.settings.clipping.active())
+    throw Error("truth render: the job clips (crop box or clip planes); the truth render does "
+                "not: remove the clipping to measure against it");
 }
 
 // trace() of reference_raycaster.cpp with the reconstruction replaced by the true value: the

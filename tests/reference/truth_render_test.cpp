@@ -183,6 +183,9 @@ TEST_F(TruthRenderSinus, RejectsJobsItCannotRender) {
   job = good;
   job.settings.step = 0.0;
   expectError(job, "step must be positive");
+  job = good;
+  job.settings.clipping.planes.push_back({glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.0)});
+  expectError(job, "the job clips");
 }
 
 }  // namespace
