@@ -6,6 +6,12 @@
 
 namespace easel {
 
+void prepareEditorData(ViewerScene& scene) {
+  const Frame* f = scene.single.get();
+  if (f && f->transferFunction.is2D() && !f->job.vesselShift.field)
+    scene.editor = editorData(*f->volume, f->transferFunction);
+}
+
 SceneLoader::~SceneLoader() {
   cancel_ = true;
   if (worker_.joinable()) worker_.join();
@@ -43,6 +49,8 @@ bool SceneLoader::start(const OpenRequest& request) {
       }
       scene = load_(request, progress);
       progress.checkCancel();
+      progress(1.0, "counting the histogram the transfer-function editor shows");
+      prepareEditorData(scene);
     } catch (const Cancelled&) {
       error = "cancelled";
     } catch (const std::exception& e) {

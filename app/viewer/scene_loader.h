@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/viewer/open_request.h"
+#include "app/viewer/tf_density.h"
 #include "classify/progress.h"
 #include "fusion/abuffer/hybrid_frame.h"
 #include "fusion/render/fused_frame.h"
@@ -26,7 +27,12 @@ struct ViewerScene {
   std::unique_ptr<Frame> single;
   std::unique_ptr<FusedFrame> fused;
   std::unique_ptr<HybridFrame> hybrid;
+  // A single volume's 2D function: what its editor needs (prepareEditorData).
+  std::optional<EditorData> editor;
 };
+
+// Derives what the scene's 2D editor needs (a pass over the volume), where it has one.
+void prepareEditorData(ViewerScene& scene);
 
 using SceneLoadFunction = std::function<ViewerScene(const OpenRequest&, const Progress&)>;
 

@@ -113,8 +113,9 @@ Shown show(ViewerScene scene, int width, int height) {
   if (Frame* f = s.scene.single.get(); f && !f->job.vesselShift.field) {
     const ValueRange r = f->volume->valueRange();
     if (f->transferFunction.is2D())
-      s.editor = std::make_unique<TfEditor2D>(f->transferFunction,
-                                              canvasFor(*f->volume, f->transferFunction));
+      s.editor = std::make_unique<TfEditor2D>(
+          f->transferFunction, s.scene.editor ? s.scene.editor->canvas
+                                              : canvasFor(*f->volume, f->transferFunction));
     else
       s.editor = std::make_unique<TfEditor>(f->transferFunction, glm::dvec2(r.min, r.max));
   }

@@ -17,29 +17,14 @@ namespace easel {
 
 namespace {
 
-// Coarse enough to count quickly and to draw as one rectangle per bin.
-constexpr int kDensityBins = 64;
-
-// The histogram the canvas draws behind, recounted only for another volume or other axes.
-const TfDensityImage& density(const Volume* v, WidgetAxes axes, TfDensityImage& d) {
-  if (!v) return d = {};
-  if (d.volume == v && d.volumeRevision == v->revision() && d.axes == axes) return d;
-  d = {};
-  d.volume = v;
-  d.volumeRevision = v->revision();
-  d.axes = axes;
-  try {
-    if (axes == WidgetAxes::TwoChannels) {
-      JointHistogram h = jointHistogram(*v, 0, 1, kDensityBins, kDensityBins);
-      d.x = h.x, d.y = h.y, d.counts = std::move(h.counts);
-    } else {
-      ValueGradientHistogram h = valueGradientHistogram(*v, kDensityBins, kDensityBins);
-      d.x = h.x, d.y = h.y, d.counts = std::move(h.counts);
-    }
-  } catch (const Error&) {
-    d.counts.clear();  // a volume without the channels: the canvas goes without it
-  }
-  return d;
+// The histogram the canvas draws behind: the one derived with the scene, else (a function whose
+// axes changed) counted once here and kept.
+const TfDensityImage& density(const Volume* v, WidgetAxes axes, const TfDensityImage* derived,
+                              TfDensityImage& kept) {
+  if (derived && derived->matches(v, axes)) return *derived;
+  if (!v) return kept = {};
+  if (!kept.matches(v, axes)) kept = tfDensity(*v, axes);
+  return kept;
 }
 
 // "value (HU)" and "gradient magnitude (HU/mm)" for CT-like values (as
@@ -54,7 +39,8 @@ std::pair<std::string, std::string> axisLabels(const Volume* v, WidgetAxes axes)
 
 }  // namespace
 
-void drawTfCanvas2D(TfEditor2D& ed, const Volume* volume, TfEditorPanelState& s,
+void drawTfCanvas2D(TfEditor2D& ed, const Volume* volume, const TfDensityImage* derived,
+                    TfEditorPanelState& s,
                     TfEditorSectionResult& r) {
   const TfCanvas2D& cv = ed.canvas();
   const double xs = cv.x.y - cv.x.x, ys = cv.y.y - cv.y.x;
@@ -78,7 +64,7 @@ void drawTfCanvas2D(TfEditor2D& ed, const Volume* volume, TfEditorPanelState& s,
   dl->PushClipRect(origin, end, true);
   dl->AddRectFilled(origin, end, IM_COL32(20, 20, 24, 255));
 
-  const TfDensityImage& d = density(volume, cv.axes, s.density);
+  const TfDensityImage& d = density(volume, cv.axes, derived, s.density);
   if (!d.counts.empty()) {
     const std::uint64_t peak = *std::max_element(d.counts.begin(), d.counts.end());
     for (int iy = 0; iy < d.y.count; ++iy)

@@ -10,7 +10,8 @@
 namespace easel {
 
 // Draws the canvas into the current ImGui window; edits go to `ed`.
-void drawTfCanvas2D(TfEditor2D& ed, const Volume* volume, TfEditorPanelState& state,
+void drawTfCanvas2D(TfEditor2D& ed, const Volume* volume, const TfDensityImage* derived,
+                    TfEditorPanelState& state,
                     TfEditorSectionResult& result);
 
 }  // namespace easel

@@ -308,7 +308,7 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
 
   // A TfEditor2D is a TfEditor too: ask for it first.
   if (auto* ed2 = dynamic_cast<TfEditor2D*>(&ed))
-    drawTfCanvas2D(*ed2, c.volume, s, r);
+    drawTfCanvas2D(*ed2, c.volume, c.density, s, r);
   else if (auto* ed1 = dynamic_cast<TfEditor*>(&ed))
     drawCanvas1D(*ed1, c.volume, s, r);
   drawWidgetMenu(ed, s, r);

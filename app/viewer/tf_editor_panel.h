@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/viewer/file_browser_panel.h"
+#include "app/viewer/tf_density.h"
 #include "app/viewer/tf_editor_base.h"
 #include "data/histogram.h"
 #include "data/volume.h"
@@ -26,16 +27,7 @@ struct TfEditorControls {
   TfEditorBase* editor = nullptr;  // TfEditor or TfEditor2D; null: the section says why
   const Volume* volume = nullptr;  // its histogram is drawn behind the canvas
   std::string unavailable;
-};
-
-// The 2D canvas' histogram (counts per bin), kept while its volume and axes stay the same:
-// counting it is a pass over every voxel.
-struct TfDensityImage {
-  const Volume* volume = nullptr;
-  std::uint64_t volumeRevision = 0;
-  WidgetAxes axes = WidgetAxes::Value;
-  HistogramBins x, y;
-  std::vector<std::uint64_t> counts;  // x.count * y.count, x fastest; empty: none
+  const TfDensityImage* density = nullptr;  // the 2D histogram derived with the scene, if any
 };
 
 // What the section keeps between frames.

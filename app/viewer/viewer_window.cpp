@@ -95,6 +95,7 @@ void runViewer(const ViewerConfig& config) {
   if (!config.script.empty()) events = loadEventScript(config.script);  // before any window
   const OpenRequest firstRequest{config.input, config.series};
   ViewerScene first = config.load(firstRequest, Progress{});
+  prepareEditorData(first);
   const RenderSettings& s0 = first.hybrid  ? first.hybrid->job.fused.settings
                              : first.fused ? first.fused->job.settings
                                            : first.single->job.settings;
@@ -598,7 +599,8 @@ void runViewer(const ViewerConfig& config) {
                              : shown.editorVolume >= 0
                                  ? shown.edits->volumes()[std::size_t(shown.editorVolume)].data
                                  : nullptr;
-      TfEditorControls tf{shown.editor.get(), edited, kNoEditor};
+      TfEditorControls tf{shown.editor.get(), edited, kNoEditor,
+                          shown.scene.editor ? shown.scene.editor->density.get() : nullptr};
       SceneControls sceneControls{shown.edits.get(), shown.editorVolume};
       ClipControls clipControls{&shown.full.clipping, shown.bounds(), &cropHandles};
       FeatureControls featureControls{

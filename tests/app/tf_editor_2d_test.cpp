@@ -3,6 +3,7 @@
 // of edges and bodies, undo/redo (a drag is one step), the dirty flag, saving and loading 2D
 // files, refusing 1D functions and other axes, and the canvas a volume gives.
 #include "app/viewer/tf_editor_2d.h"
+#include "app/viewer/tf_density.h"
 
 #include <gtest/gtest.h>
 
@@ -220,6 +221,33 @@ TEST(TfEditor2D, ACanvasSpansTheVolumesValuesAndGradientsAndTheWidgets) {
   arch.p = {40.0, 5.0, 1.0, 4.0};
   EXPECT_EQ(canvasFor(v, TransferFunction({arch}, CombineRule::MaxOpacity, "arch")).y,
             glm::dvec2(0.0, 10.0));
+}
+
+// What the loader derives for a 2D editor: the canvas canvasFor gives, and a histogram of every
+// voxel over it (a ramp's gradient is 10 per mm inside, 5 at its clamped ends).
+TEST(TfEditor2D, EditorDataIsTheCanvasAndTheHistogramOfEveryVoxel) {
+  Volume v({8, 2, 2}, VoxelType::F32);
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 8; ++i) v.setStored(i, j, k, 10.0 * i);
+  Widget arch;
+  arch.shape = WidgetShape::Triangle;
+  arch.axes = WidgetAxes::ValueGradient;
+  arch.p = {40.0, 5.0, 1.0, 4.0};
+  const TransferFunction tf({arch}, CombineRule::MaxOpacity, "arch");
+  const EditorData e = editorData(v, tf);
+  const TfCanvas2D c = canvasFor(v, tf);
+  EXPECT_EQ(e.canvas.axes, c.axes);
+  EXPECT_EQ(e.canvas.x, c.x);
+  EXPECT_EQ(e.canvas.y, c.y);
+  ASSERT_TRUE(e.density);
+  EXPECT_TRUE(e.density->matches(&v, WidgetAxes::ValueGradient));
+  EXPECT_FALSE(e.density->matches(&v, WidgetAxes::TwoChannels));
+  std::uint64_t total = 0;
+  for (std::uint64_t n : e.density->counts) total += n;
+  EXPECT_EQ(total, 8u * 2u * 2u);
+  // Two channels on a one-channel volume: no histogram, and no error.
+  EXPECT_TRUE(tfDensity(v, WidgetAxes::TwoChannels).counts.empty());
 }
 
 TEST(TfEditor2DScript, ParsesTwoDimensionalEditorEvents) {
