@@ -5,7 +5,7 @@
 add_library(easel_viewer progressive_quality.cpp event_script.cpp interaction.cpp
             scene_loader.cpp recent_files.cpp tf_editor_base.cpp tf_editor.cpp tf_editor_2d.cpp
             viewer_panel.cpp abuffer_panel.cpp
-            tf_editor_panel.cpp tf_canvas_2d.cpp tf_density.cpp shown_scene.cpp script_player.cpp scene_edits.cpp scene_panel.cpp condition_text.cpp feature_panel.cpp
+            tf_editor_panel.cpp tf_canvas_2d.cpp tf_density.cpp tf_convert.cpp shown_scene.cpp script_player.cpp scene_edits.cpp scene_panel.cpp condition_text.cpp feature_panel.cpp
             clip_panel.cpp pointer_input.cpp derived_data_task.cpp viewer_window.cpp
             file_browser.cpp save_target.cpp series_scan.cpp file_browser_panel.cpp dicom_access.cpp
             crop_gizmo.cpp)

@@ -135,15 +135,15 @@ class ScriptReader : private JsonFields {
           fail(at(p, "by"), "a top or bottom edge is dragged in y only: 'by' needs an x of 0");
       }
     } else if (type == "tf") {
-      checkKeys(j, p, {"type", "command", "file", "widget", "value", "point", "rule"});
+      checkKeys(j, p, {"type", "command", "file", "widget", "value", "point", "rule", "axes"});
       e.type = ScriptEvent::Type::Tf;
       e.text = string(required("command"), at(p, "command"));
       if (e.text != "undo" && e.text != "redo" && e.text != "save" && e.text != "load" &&
           e.text != "show" && e.text != "add_point" && e.text != "remove_point" &&
-          e.text != "combine")
+          e.text != "combine" && e.text != "canvas")
         fail(at(p, "command"), "unknown tf command '" + e.text +
                                    "' (known: undo, redo, save, load, show, add_point, "
-                                   "remove_point, combine)");
+                                   "remove_point, combine, canvas)");
       const bool needsFile = e.text == "save" || e.text == "load";
       if (needsFile)
         e.file = resolved(string(required("file"), at(p, "file")));
@@ -154,7 +154,8 @@ class ScriptReader : private JsonFields {
       const std::pair<const char*, bool> own[] = {{"widget", addPoint || removePoint},
                                                   {"value", addPoint},
                                                   {"point", removePoint},
-                                                  {"rule", e.text == "combine"}};
+                                                  {"rule", e.text == "combine"},
+                                                  {"axes", e.text == "canvas"}};
       for (const auto& [key, needed] : own)
         if (!needed && member(j, key)) fail(at(p, key), "'" + e.text + "' takes no '" + key + "'");
       if (addPoint || removePoint)
@@ -167,6 +168,11 @@ class ScriptReader : private JsonFields {
         if (!combineRuleFromName(*e.mode, &rule))
           fail(at(p, "rule"),
                "unknown combine rule '" + *e.mode + "' (known: max-opacity, additive)");
+      }
+      if (e.text == "canvas") {
+        e.mode = string(required("axes"), at(p, "axes"));
+        if (*e.mode != "value" && *e.mode != "value-gradient")
+          fail(at(p, "axes"), "unknown canvas '" + *e.mode + "' (known: value, value-gradient)");
       }
     } else if (type == "answer") {
       checkKeys(j, p, {"type", "button", "file"});

@@ -32,6 +32,9 @@
 //   {"type": "tf", "command": "remove_point", "widget": 0, "point": 2}
 //        a points widget's control points (add_point: on its curve as it is there)
 //   {"type": "tf", "command": "combine", "rule": "max-opacity" | "additive"}
+//   {"type": "tf", "command": "canvas", "axes": "value" | "value-gradient"}
+//        the editor's canvas: 1D, or 2D over value x gradient magnitude (the function
+//        converted, app/viewer/tf_convert.h; switching back restores the other editor)
 //   {"type": "answer", "button": "save" | "discard" | "cancel", "file": "tf.json"}
 //        answers the unsaved-changes prompt (file for save only; default: the last TF file).
 //        With unsaved TF changes an "open" (or a "q" key) asks first and does not hold the

@@ -2,8 +2,11 @@
 
 #include <filesystem>
 
+#include "app/viewer/tf_convert.h"
+#include "app/viewer/tf_density.h"
 #include "app/viewer/tf_editor_2d.h"
 #include "data/error.h"
+#include "data/value_gradient_histogram.h"
 #include "tf/tf_file.h"
 
 namespace easel {
@@ -114,8 +117,8 @@ Shown show(ViewerScene scene, int width, int height) {
     const ValueRange r = f->volume->valueRange();
     if (f->transferFunction.is2D())
       s.editor = std::make_unique<TfEditor2D>(
-          f->transferFunction, s.scene.editor ? s.scene.editor->canvas
-                                              : canvasFor(*f->volume, f->transferFunction));
+          f->transferFunction,
+          s.scene.editor ? s.scene.editor->canvas : canvasFor(*f->volume, f->transferFunction));
     else
       s.editor = std::make_unique<TfEditor>(f->transferFunction, glm::dvec2(r.min, r.max));
   }
@@ -196,7 +199,8 @@ void saveSession(const Shown& shown, const Camera& camera, const std::string& pa
     if (entry.atlas.enabled) entry.atlas.deEmphasis = f->job.roi.deEmphasis;
     if (entry.vesselShift.enabled) entry.vesselShift.strength = f->job.vesselShift.strength;
     // An edited function goes into the scene itself (a saved TF file may change later).
-    if ((shown.editor && shown.editor->revision() != 0) || shown.conditionsEdited) {
+    if ((shown.editor && shown.editor->revision() != 0) || shown.conditionsEdited ||
+        shown.canvasSwitched) {
       const bool sceneTf = session.transferFunctions.count(entry.transferFunction) > 0;
       const std::string name = sceneTf ? entry.transferFunction : std::string("edited");
       session.transferFunctions[name] =
@@ -237,7 +241,50 @@ std::string saveEditors(Shown& s, const std::string& file) {
     s.parked[i]->save(beside);
     written += (written.empty() ? "" : ", ") + beside.string();
   }
+  if (s.otherCanvas && s.otherCanvas->dirty()) {  // the other canvas' function, beside
+    const std::filesystem::path f = file;
+    const std::filesystem::path beside =
+        f.parent_path() /
+        (f.stem().string() + (s.otherCanvas->tf().is2D() ? "-2d" : "-1d") + f.extension().string());
+    s.otherCanvas->save(beside);
+    written += (written.empty() ? "" : ", ") + beside.string();
+  }
   return written;
+}
+
+bool canSwitchCanvas(const Shown& s) {
+  const Frame* f = s.scene.single.get();
+  return f && s.editor && f->volume->components() == 1 && !f->job.vesselShift.field &&
+         (!s.editor->tf().is2D() || s.editor->tf().axes() == WidgetAxes::ValueGradient);
+}
+
+void switchCanvas(Shown& s, WidgetAxes axes) {
+  if (!canSwitchCanvas(s))
+    throw Error(
+        "this scene's editor keeps its canvas (a two-channel volume, vessel shifts, or a "
+        "fused scene)");
+  const WidgetAxes now = s.editor->tf().axes();
+  if (axes == now) return;
+  if (s.otherCanvas && s.otherCanvas->tf().axes() == axes) {
+    std::swap(s.editor, s.otherCanvas);
+  } else {
+    const Volume& v = *s.scene.single->volume;
+    const ValueRange r = v.valueRange();
+    std::unique_ptr<TfEditor> next;
+    if (axes == WidgetAxes::ValueGradient) {
+      const TransferFunction tf =
+          toValueGradient(s.editor->tf(), {r.min, r.max}, std::max(maxGradientMagnitude(v), 1e-6));
+      s.scene.editor = editorData(v, tf);
+      next = std::make_unique<TfEditor2D>(tf, s.scene.editor->canvas);
+    } else {
+      next = std::make_unique<TfEditor>(toValue(s.editor->tf()), glm::dvec2(r.min, r.max));
+    }
+    next->markUnsaved();
+    s.otherCanvas = std::move(s.editor);
+    s.editor = std::move(next);
+  }
+  s.canvasSwitched = true;
+  s.bakedRevision = ~std::uint64_t{0};  // whatever its revision, the frame draws it next
 }
 
 }  // namespace easel

@@ -45,11 +45,16 @@ struct Shown {
   std::vector<std::unique_ptr<TfEditor>> parked;
   int editorVolume = -1;
   bool conditionsEdited = false;  // the frame's function has new conditions (no editor)
+  // Single-volume scenes: the editor of the other canvas (1D or value x gradient) after a
+  // switch, with its history; and whether the function drawn came from a switch.
+  std::unique_ptr<TfEditor> otherCanvas;
+  bool canvasSwitched = false;
   // Single-volume scenes: the meta-data an edit needs, derived off the render thread. Last, so
   // it is destroyed (waiting for a running derivation) before the volume it reads.
   std::unique_ptr<DerivedDataTask> derived = std::make_unique<DerivedDataTask>();
   bool dirtyEditor() const {
     if (editor && editor->dirty()) return true;
+    if (otherCanvas && otherCanvas->dirty()) return true;
     return std::any_of(parked.begin(), parked.end(), [](const auto& e) { return e && e->dirty(); });
   }
   RenderSettings& settings() {
@@ -107,6 +112,14 @@ bool applyEditor(Shown& shown);
 // The session as a scene `easel render` reproduces: the scene with the window's camera, full
 // settings and the panel's control values.
 void saveSession(const Shown& shown, const Camera& camera, const std::string& path);
+// Whether the editor can move a single volume's function between 1D and value x gradient (a
+// one-channel volume without vessel shifts).
+bool canSwitchCanvas(const Shown& s);
+// Moves the editor to the canvas over `axes` (Value or ValueGradient): back to the other
+// editor when it has that canvas, else a new one over the function converted
+// (app/viewer/tf_convert.h; the 2D canvas' histogram is counted here, a pass over the volume).
+// Throws easel::Error when the scene cannot switch.
+void switchCanvas(Shown& s, WidgetAxes axes);
 // Saves the shown editor's function to `file` and every other unsaved one beside it
 // (FILE-volume-N.json, N the volume's scene entry); returns the files written.
 std::string saveEditors(Shown& s, const std::string& file);

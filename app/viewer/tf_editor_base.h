@@ -63,6 +63,8 @@ class TfEditorBase {
   // Writes the function atomically (tf/tf_file.h); on success it is the clean state. Throws
   // and leaves dirty() as it was when the file cannot be written.
   void save(const std::filesystem::path& path);
+  // The function is what no file holds (it was converted for another canvas): dirty until saved.
+  void markUnsaved() { saved_ = TransferFunction{}; }
   // Whether this editor's canvas can show `tf` (1D against 2D, and which 2D axes).
   bool canEdit(const TransferFunction& tf) const { return whyNot(tf).empty(); }
 

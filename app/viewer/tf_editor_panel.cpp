@@ -299,6 +299,21 @@ TfEditorSectionResult drawTfEditorSection(TfEditorControls& c, TfEditorPanelStat
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("where widgets overlap: max-opacity takes the most opaque one's opacity, "
                       "additive their sum (at most 1); colours mix by opacity either way");
+  if (c.canSwitchCanvas) {
+    const bool twoD = ed.tf().axes() == WidgetAxes::ValueGradient;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(150.0f);
+    if (ImGui::BeginCombo("canvas", twoD ? "value x gradient" : "value (1D)")) {
+      if (ImGui::Selectable("value (1D)", !twoD) && twoD) r.canvas = WidgetAxes::Value;
+      if (ImGui::Selectable("value x gradient", twoD) && !twoD)
+        r.canvas = WidgetAxes::ValueGradient;
+      ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("edit the function over value alone or over value and gradient "
+                        "magnitude: the widgets are converted (a rectangle over every gradient "
+                        "per 1D widget), and switching back returns to the other editor");
+  }
   const ImGuiIO& io = ImGui::GetIO();
   if (ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) && io.KeyCtrl &&
       !io.WantTextInput) {

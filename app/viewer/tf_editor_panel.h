@@ -28,6 +28,7 @@ struct TfEditorControls {
   const Volume* volume = nullptr;  // its histogram is drawn behind the canvas
   std::string unavailable;
   const TfDensityImage* density = nullptr;  // the 2D histogram derived with the scene, if any
+  bool canSwitchCanvas = false;  // the window can move the function between 1D and 2D
 };
 
 // What the section keeps between frames.
@@ -54,6 +55,7 @@ struct TfEditorPanelState {
 struct TfEditorSectionResult {
   bool active = false;  // a widget is being dragged: the frame draws coarse
   std::string error;    // a TF file that could not be saved or loaded
+  std::optional<WidgetAxes> canvas;  // the 1D / value x gradient canvas asked for
 };
 
 // Draws the section into the current ImGui window. Edits go to controls.editor directly (the

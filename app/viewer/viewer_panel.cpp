@@ -216,6 +216,7 @@ PanelActions ViewerPanel::draw(double frameMs, ProgressiveQuality& quality, Rend
     const TfEditorSectionResult r = drawTfEditorSection(*tf, tfState_);
     a.active |= r.active;
     if (!r.error.empty()) a.tfError = r.error;
+    a.tfCanvas = r.canvas;
   }
   a.answer = drawUnsavedPrompt(files.unsavedPrompt, tfState_, &a.answerFile);
   ImGui::End();

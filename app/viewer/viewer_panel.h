@@ -52,6 +52,7 @@ struct PanelActions {
   int editVolume = -1;                // >= 0: the editor is to show this volume's function
   std::optional<SpatialConditions> conditions;  // the function's new spatial conditions
   bool reconstructionChanged = false;  // standard <-> boundary-aware (the settings are edited)
+  std::optional<WidgetAxes> tfCanvas;  // the editor's canvas asked for (1D, value x gradient)
 };
 
 class ViewerPanel {

@@ -234,9 +234,23 @@ void runViewer(const ViewerConfig& config) {
     else
       startOpen(p.input);
   };
+  // The editor's canvas switched between 1D and value x gradient.
+  auto editorCanvas = [&](WidgetAxes axes) {
+    try {
+      switchCanvas(shown, axes);
+      redraw = true;
+    } catch (const Error& e) {
+      files.error = e.what();
+      std::fprintf(stderr, "easel: error: %s\n", e.what());
+    }
+  };
   // The editor's script events other than drags (tf_add, tf, answer).
   auto editorEvent = [&](const ScriptEvent& e) {
     if (e.type == ScriptEvent::Type::Answer) return answer(e.text, e.file);
+    if (e.type == ScriptEvent::Type::Tf && e.text == "canvas") {
+      editorCanvas(*e.mode == "value" ? WidgetAxes::Value : WidgetAxes::ValueGradient);
+      return;
+    }
     if (e.type == ScriptEvent::Type::Tf && e.text == "show") {
       if (panel) panel->openTfEditor();
       return;
@@ -600,7 +614,8 @@ void runViewer(const ViewerConfig& config) {
                                  ? shown.edits->volumes()[std::size_t(shown.editorVolume)].data
                                  : nullptr;
       TfEditorControls tf{shown.editor.get(), edited, kNoEditor,
-                          shown.scene.editor ? shown.scene.editor->density.get() : nullptr};
+                          shown.scene.editor ? shown.scene.editor->density.get() : nullptr,
+                          canSwitchCanvas(shown)};
       SceneControls sceneControls{shown.edits.get(), shown.editorVolume};
       ClipControls clipControls{&shown.full.clipping, shown.bounds(), &cropHandles};
       FeatureControls featureControls{
@@ -613,6 +628,7 @@ void runViewer(const ViewerConfig& config) {
       if (a.conditions) setConditions(*a.conditions);
       if (a.reconstructionChanged) reconstruct();
       if (a.editVolume >= 0) editVolume(shown, a.editVolume);
+      if (a.tfCanvas) editorCanvas(*a.tfCanvas);
       if (a.sceneChanged) sceneEdited();
       if (!a.tfError.empty()) {
         files.error = a.tfError;

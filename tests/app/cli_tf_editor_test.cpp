@@ -112,6 +112,45 @@ TEST(CliTfEditor, TwoDimensionalDragChangesTheFrameUndoRestoresItAndTheSavedFunc
   EXPECT_LE(maxError("tf2-before.png", "tf2-original.png"), 1.0 / 255.0);
 }
 
+// The editor's canvas switched from 1D to value x gradient magnitude and back: the 1D function
+// becomes rectangles over every gradient (edited there like any 2D function), switching back
+// returns to the 1D editor and its picture exactly, and the 2D function saved renders headless
+// as the window drew it.
+TEST(CliTfEditor, CanvasSwitchesBetween1DAndValueGradient) {
+  if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
+  const auto saved = scratch("tfs-saved.json");
+  std::filesystem::remove(saved);
+  const std::string script = writeFile("tfs-events.json", R"([
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfs-1d.png"},
+    {"type": "tf", "command": "canvas", "axes": "value-gradient"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfs-2d.png"},
+    {"type": "tf_drag", "widget": 0, "by": [0, 150], "handle": "bottom", "steps": 2},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfs-2d-edited.png"},
+    {"type": "tf", "command": "save", "file": "cli-tfs-saved.json"},
+    {"type": "tf", "command": "canvas", "axes": "value"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfs-back.png"},
+    {"type": "tf", "command": "canvas", "axes": "value-gradient"},
+    {"type": "idle"},
+    {"type": "screenshot", "file": "cli-tfs-2d-again.png"}])");
+  const std::string log = view("phantom:torso", script, "tfs");
+  EXPECT_EQ(log.find("easel: error"), std::string::npos) << log;
+  EXPECT_GT(maxError("tfs-2d-edited.png", "tfs-2d.png"), 0.05) << log;
+  EXPECT_EQ(maxError("tfs-back.png", "tfs-1d.png"), 0.0);
+  EXPECT_EQ(maxError("tfs-2d-again.png", "tfs-2d-edited.png"), 0.0);
+  ASSERT_TRUE(std::filesystem::exists(saved));
+  std::stringstream text;
+  text << std::ifstream(saved).rdbuf();
+  EXPECT_NE(text.str().find("value-gradient"), std::string::npos) << text.str();
+  const CliRun h = easel("render phantom:torso --size 64x64 --tf " + saved.string() + " -o " +
+                         scratch("tfs-headless.png").string());
+  ASSERT_EQ(h.exitCode, 0) << h.output;
+  EXPECT_LE(maxError("tfs-2d-edited.png", "tfs-headless.png"), 1.0 / 255.0);
+}
+
 // The 2D editor over two channels (the dual-energy phantom's 80 and 140 kV): an iodine ellipse
 // dragged and resized changes the picture, undo returns to it exactly, and the saved function
 // renders headless as the window drew it.

@@ -3,9 +3,12 @@
 // of edges and bodies, undo/redo (a drag is one step), the dirty flag, saving and loading 2D
 // files, refusing 1D functions and other axes, and the canvas a volume gives.
 #include "app/viewer/tf_editor_2d.h"
+#include "app/viewer/tf_convert.h"
 #include "app/viewer/tf_density.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include <filesystem>
 
@@ -248,6 +251,45 @@ TEST(TfEditor2D, EditorDataIsTheCanvasAndTheHistogramOfEveryVoxel) {
   EXPECT_EQ(total, 8u * 2u * 2u);
   // Two channels on a one-channel volume: no histogram, and no error.
   EXPECT_TRUE(tfDensity(v, WidgetAxes::TwoChannels).counts.empty());
+}
+
+// Moving a function between the canvases: each 1D widget becomes a rectangle over where it is
+// at least half its peak and every gradient, keeping its look and label; a 2D one a box.
+TEST(TfConvert, WidgetsBecomeRectanglesOverEveryGradientAndBoxesBack) {
+  Widget trapezoid;
+  trapezoid.shape = WidgetShape::Trapezoid;
+  trapezoid.p = {100, 200, 300, 500};
+  trapezoid.colour = {1, 0, 0};
+  trapezoid.opacity = 0.4;
+  trapezoid.label = "bone";
+  Widget ramp;
+  ramp.shape = WidgetShape::Ramp;
+  ramp.p = {600, 800};
+  Widget gaussian;
+  gaussian.shape = WidgetShape::Gaussian;
+  gaussian.p = {0, 10};
+  TransferFunction tf({trapezoid, ramp, gaussian}, CombineRule::Additive, "t");
+  const TransferFunction g = toValueGradient(tf, {-1000, 3000}, 250.0);
+  ASSERT_EQ(g.widgets().size(), 3u);
+  EXPECT_EQ(g.axes(), WidgetAxes::ValueGradient);
+  EXPECT_EQ(g.combineRule(), CombineRule::Additive);
+  const Widget& r0 = g.widgets()[0];
+  EXPECT_EQ(r0.shape, WidgetShape::Rectangle);
+  EXPECT_EQ(r0.p, (std::array<double, 4>{150, 400, 0, 250}));
+  EXPECT_EQ(r0.colour, trapezoid.colour);
+  EXPECT_EQ(r0.opacity, 0.4);
+  EXPECT_EQ(r0.label, "bone");
+  EXPECT_EQ(g.widgets()[1].p, (std::array<double, 4>{700, 3000, 0, 250}));  // a ramp holds on
+  EXPECT_NEAR(g.widgets()[2].p[1], 10.0 * std::sqrt(2.0 * std::log(2.0)), 1e-12);  // half peak
+  const TransferFunction back = toValue(g);
+  EXPECT_FALSE(back.is2D());
+  EXPECT_EQ(back.widgets()[0].shape, WidgetShape::Box);
+  EXPECT_EQ(back.widgets()[0].p[0], 150.0);
+  EXPECT_EQ(back.widgets()[0].p[1], 400.0);
+  EXPECT_THROW(toValueGradient(g, {0, 1}, 1.0), Error);
+  EXPECT_THROW(toValue(tf), Error);
+  EXPECT_THROW(toValueGradient(tf, {0, 1}, 0.0), Error);
+  EXPECT_THROW(toValueGradient(tf, {0, 1}, std::nan("")), Error);
 }
 
 TEST(TfEditor2DScript, ParsesTwoDimensionalEditorEvents) {
