@@ -23,7 +23,6 @@ using Json = nlohmann::json;
 
 constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;  // scenes are hand-written; this is a typo
 constexpr double kMaxCoordinate = 1e7;                // mm; beyond this a number is a mistake
-constexpr double kMaxHU = 1e7;
 constexpr int kMaxImageSize = 16384;
 constexpr int kMaxPhantomDim = 2048;
 
