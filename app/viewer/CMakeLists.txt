@@ -7,7 +7,7 @@ add_library(easel_viewer progressive_quality.cpp event_script.cpp interaction.cp
             viewer_panel.cpp abuffer_panel.cpp
             tf_editor_panel.cpp tf_canvas_2d.cpp tf_density.cpp tf_convert.cpp shown_scene.cpp script_player.cpp scene_edits.cpp scene_panel.cpp condition_text.cpp feature_panel.cpp
             clip_panel.cpp pointer_input.cpp derived_data_task.cpp viewer_window.cpp
-            file_browser.cpp save_target.cpp series_scan.cpp file_browser_panel.cpp dicom_access.cpp
+            file_browser.cpp save_target.cpp series_scan.cpp file_dialog.cpp dicom_access.cpp
             crop_gizmo.cpp)
 target_include_directories(easel_viewer PUBLIC ${EASEL_ROOT})
 target_link_libraries(easel_viewer PUBLIC easel_abuffer easel_fusion easel_renderer easel_data

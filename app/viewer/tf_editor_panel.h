@@ -8,14 +8,14 @@
 // point here", on its point the point's colour and "delete point") and on the empty canvas (add
 // a widget of a shape); the combine rule; a presets menu (the presets the editor can edit); Undo /
 // Redo (Ctrl+Z / Ctrl+Y while the section's window has focus); saving and loading a TF file
-// through the file dialogs (app/viewer/file_browser_panel.h). And the "unsaved
+// through the file dialogs (app/viewer/file_dialog.h). And the "unsaved
 // transfer-function changes" prompt.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "app/viewer/file_browser_panel.h"
+#include "app/viewer/file_dialog.h"
 #include "app/viewer/tf_density.h"
 #include "app/viewer/tf_editor_base.h"
 #include "data/histogram.h"

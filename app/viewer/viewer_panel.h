@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/viewer/abuffer_panel.h"
-#include "app/viewer/file_browser_panel.h"
+#include "app/viewer/file_dialog.h"
 #include "app/viewer/progressive_quality.h"
 #include "app/viewer/clip_panel.h"
 #include "app/viewer/feature_panel.h"

@@ -1,4 +1,4 @@
-#include "app/viewer/file_browser_panel.h"
+#include "app/viewer/file_dialog.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
