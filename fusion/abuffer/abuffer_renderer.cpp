@@ -126,8 +126,7 @@ Image ABufferRenderer::render(const HybridJob& job, const ABufferOptions& option
     key.kernel = s.kernel;
     key.shading = s.shading;
     key.opacityPerSample = s.opacityCorrection == OpacityCorrection::PerSample;
-    key.clipBox = s.clipping.cropBox.has_value();
-    key.clipPlanes = int(s.clipping.planes.size());
+    key.clip = ClipKey::of(s.clipping);
     const gl::Program& prog = programs_.get(key);
     glUseProgram(prog.id());
     const GLuint id = prog.id();

@@ -1,6 +1,5 @@
 #include "fusion/abuffer/resolve_shader_key.h"
 
-#include "renderer/raycast/clip_params.h"
 
 namespace easel {
 
@@ -25,7 +24,7 @@ std::map<std::string, std::string> ResolveShaderKey::defines() const {
   }
   if (shading) d["SHADING"] = "1";
   if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
-  addClipDefines(clipBox, clipPlanes, d);
+  clip.addDefines(d);
   return d;
 }
 
@@ -35,7 +34,7 @@ std::string ResolveShaderKey::name() const {
   n += "-" + std::to_string(volumes) + "v-" + kernelName(kernel);
   if (shading) n += "-shaded";
   if (opacityPerSample) n += "-per-sample";
-  n += clipName(clipBox, clipPlanes);
+  n += clip.name();
   return n;
 }
 

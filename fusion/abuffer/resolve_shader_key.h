@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "data/scene/scene.h"
+#include "renderer/raycast/clip_params.h"
 
 namespace easel {
 
@@ -20,14 +21,12 @@ struct ResolveShaderKey {
   Kernel kernel = Kernel::Trilinear;
   bool shading = false;
   bool opacityPerSample = false;
-  bool clipBox = false;  // clipping of the volumes (data/scene/clipping.h): box, plane count
-  int clipPlanes = 0;
+  ClipKey clip;  // clipping of the volumes (data/scene/clipping.h): box, plane count
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "abuffer-a16", "abuffer-peel8-2v-trilinear-shaded"
   auto tie() const {
-    return std::tie(arraySize, peel, volumes, kernel, shading, opacityPerSample, clipBox,
-                    clipPlanes);
+    return std::tie(arraySize, peel, volumes, kernel, shading, opacityPerSample, clip);
   }
 };
 

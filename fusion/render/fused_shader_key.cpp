@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "data/error.h"
-#include "renderer/raycast/clip_params.h"
 
 namespace easel {
 
@@ -23,7 +22,7 @@ std::map<std::string, std::string> FusedShaderKey::defines() const {
   if (shading) d["SHADING"] = "1";
   if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
   if (meshes) d["MESH_DEPTH"] = "1";
-  addClipDefines(clipBox, clipPlanes, d);
+  clip.addDefines(d);
   return d;
 }
 
@@ -39,7 +38,7 @@ std::string FusedShaderKey::name() const {
   if (shading) n += "-shaded";
   if (opacityPerSample) n += "-persample";
   if (meshes) n += "-meshes";
-  n += clipName(clipBox, clipPlanes);
+  n += clip.name();
   return n;
 }
 
@@ -57,8 +56,7 @@ FusedShaderKey fusedShaderKey(const RenderSettings& s, int volumes, bool meshes,
   k.shading = s.shading;
   k.opacityPerSample = s.opacityCorrection == OpacityCorrection::PerSample;
   k.meshes = meshes;
-  k.clipBox = s.clipping.cropBox.has_value();
-  k.clipPlanes = int(s.clipping.planes.size());
+  k.clip = ClipKey::of(s.clipping);
   std::map<std::uint32_t, double> share;
   for (std::size_t i = 0; i < regionMasks.size(); ++i) share[regionMasks[i]] += regionShares[i];
   std::vector<std::pair<double, std::uint32_t>> order;

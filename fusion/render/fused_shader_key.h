@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "data/scene/scene.h"
+#include "renderer/raycast/clip_params.h"
 
 namespace easel {
 
@@ -30,14 +31,13 @@ struct FusedShaderKey {
   bool shading = false;
   bool opacityPerSample = false;
   bool meshes = false;
-  bool clipBox = false;  // clipping (data/scene/clipping.h): a crop box, this many planes
-  int clipPlanes = 0;
+  ClipKey clip;  // clipping (data/scene/clipping.h): a crop box, this many planes
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "fused-trilinear-3v-m1.3.2-shaded"
   auto tie() const {
     return std::tie(volumes, combos, generic, bruteForce, kernel, shading, opacityPerSample,
-                    meshes, clipBox, clipPlanes);
+                    meshes, clip);
   }
 };
 

@@ -2,6 +2,7 @@
 // The clipping uniforms of shaders/common/clip.glsl, shared by every parameter block that holds
 // them (renderer/raycast/raycast_params.h, fusion/render/fused_params.h), and the defines that
 // compile the clip code into a frame only when its scene clips.
+#include <compare>
 #include <map>
 #include <string>
 
@@ -25,18 +26,29 @@ void setClipParams(const Clipping& c, Params& p) {
   }
 }
 
-inline void addClipDefines(bool box, int planes, std::map<std::string, std::string>& d) {
-  if (!box && planes == 0) return;
-  d["EASEL_CLIP"] = "1";
-  if (box) d["EASEL_CLIP_BOX"] = "1";
-  d["EASEL_CLIP_PLANES"] = std::to_string(planes);
-}
+// What a program's clip code depends on: whether there is a crop box, and how many planes (the
+// box and planes themselves are uniforms, so moving them compiles nothing). Part of every shader
+// key whose frames clip (ShaderKey, FusedShaderKey, ResolveShaderKey).
+struct ClipKey {
+  bool box = false;
+  int planes = 0;
 
-inline std::string clipName(bool box, int planes) {
-  std::string n;
-  if (box) n += "-cropbox";
-  if (planes > 0) n += "-clip" + std::to_string(planes);
-  return n;
-}
+  static ClipKey of(const Clipping& c) {
+    return {c.cropBox.has_value(), int(c.planes.size())};
+  }
+  void addDefines(std::map<std::string, std::string>& d) const {
+    if (!box && planes == 0) return;
+    d["EASEL_CLIP"] = "1";
+    if (box) d["EASEL_CLIP_BOX"] = "1";
+    d["EASEL_CLIP_PLANES"] = std::to_string(planes);
+  }
+  std::string name() const {  // "-cropbox-clip2", "" without clipping
+    std::string n;
+    if (box) n += "-cropbox";
+    if (planes > 0) n += "-clip" + std::to_string(planes);
+    return n;
+  }
+  auto operator<=>(const ClipKey&) const = default;
+};
 
 }  // namespace easel

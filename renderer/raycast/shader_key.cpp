@@ -2,7 +2,6 @@
 
 #include <cctype>
 
-#include "renderer/raycast/clip_params.h"
 #include "renderer/render_job.h"
 
 namespace easel {
@@ -60,7 +59,7 @@ std::map<std::string, std::string> ShaderKey::defines() const {
   if (shading) d["SHADING"] = "1";
   if (emptySpaceSkipping) d["EMPTY_SPACE_SKIPPING"] = "1";
   if (opacityPerSample) d["OPACITY_PER_SAMPLE"] = "1";
-  addClipDefines(clipBox, clipPlanes, d);
+  clip.addDefines(d);
   return d;
 }
 
@@ -88,7 +87,7 @@ std::string ShaderKey::name() const {
   if (shading) n += "-shaded";
   if (emptySpaceSkipping) n += "-skip";
   if (opacityPerSample) n += "-persample";
-  n += clipName(clipBox, clipPlanes);
+  n += clip.name();
   return n;
 }
 
@@ -99,8 +98,7 @@ ShaderKey shaderKeyFor(const RenderSettings& s) {
   k.emptySpaceSkipping = s.emptySpaceSkipping;
   k.opacityPerSample = s.opacityCorrection == OpacityCorrection::PerSample;
   k.classification = s.classification;
-  k.clipBox = s.clipping.cropBox.has_value();
-  k.clipPlanes = int(s.clipping.planes.size());
+  k.clip = ClipKey::of(s.clipping);
   return k;
 }
 

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "data/scene/scene.h"
+#include "renderer/raycast/clip_params.h"
 #include "tf/spatial_conditions.h"
 
 namespace easel {
@@ -44,9 +45,7 @@ struct ShaderKey {
   // Regions of interest: samples de-emphasised by their distance to them (any TF source).
   bool roi = false;
   DeEmphasis roiDeEmphasis = DeEmphasis::Opacity;
-  // Clipping (data/scene/clipping.h): a crop box, and this many clip planes.
-  bool clipBox = false;
-  int clipPlanes = 0;
+  ClipKey clip;  // clipping (data/scene/clipping.h): a crop box, and this many clip planes
 
   std::map<std::string, std::string> defines() const;
   std::string name() const;  // "raycast-trilinear-shaded-skip"
@@ -55,7 +54,7 @@ struct ShaderKey {
                     classification, tfUsesGradient, twoChannels, separateChannels, additive,
                     widgetShapes, conditionRules, nmdChannels, deEmphasis, conditionProduct,
                     boundaryFeatures, wideTent, wideFootprint4, shiftColour, roi,
-                    roiDeEmphasis, clipBox, clipPlanes);
+                    roiDeEmphasis, clip);
   }
 };
 

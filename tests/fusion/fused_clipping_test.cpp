@@ -51,8 +51,8 @@ TEST_F(FusedClipping, BspAndBruteForceMatchTheReference) {
   FusedStats st;
   const Image ref = renderFusedReference(s.job);
   expectClose(gpu.render(s.job, &st), ref, "fused-clip-bsp");
-  EXPECT_TRUE(st.key.clipBox);
-  EXPECT_EQ(st.key.clipPlanes, 1);
+  EXPECT_TRUE(st.key.clip.box);
+  EXPECT_EQ(st.key.clip.planes, 1);
   EXPECT_EQ(st.key.defines().count("EASEL_CLIP"), 1u);
   expectClose(gpu.render(s.job, nullptr, FusionMode::BruteForce), ref, "fused-clip-brute-force");
   // The cut changes the picture: the test would pass vacuously otherwise.
