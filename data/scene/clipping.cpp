@@ -25,27 +25,39 @@ bool finite(const glm::dvec3& v) {
 
 }  // namespace
 
+std::string cropBoxProblem(const CropBox& box) {
+  if (!finite(box.min) || !finite(box.max)) return "coordinates must be finite numbers";
+  for (int a = 0; a < 3; ++a)
+    if (box.min[a] > box.max[a])
+      return "min[" + std::to_string(a) + "] = " + num(box.min[a]) + " > max[" +
+             std::to_string(a) + "] = " + num(box.max[a]) +
+             " (min is the corner with the smallest coordinates)";
+  return {};
+}
+
+std::string clipPlaneProblem(const ClipPlane& plane) {
+  if (!finite(plane.point) || !finite(plane.normal))
+    return "point and normal must be finite numbers";
+  // A zero normal (or one whose length underflows) leaves the kept side undefined.
+  if (!(glm::length(plane.normal) > 0.0))
+    return "the normal has zero length (it points to the part that is kept)";
+  return {};
+}
+
+std::string clipPlaneCountProblem(std::size_t planes) {
+  if (planes <= std::size_t(kMaxClipPlanes)) return {};
+  return std::to_string(planes) + " planes, at most " + std::to_string(kMaxClipPlanes) +
+         " are supported";
+}
+
 std::string Clipping::problem() const {
-  if (cropBox) {
-    if (!finite(cropBox->min) || !finite(cropBox->max))
-      return "crop_box: coordinates must be finite numbers";
-    for (int a = 0; a < 3; ++a)
-      if (cropBox->min[a] > cropBox->max[a])
-        return "crop_box: min[" + std::to_string(a) + "] = " + num(cropBox->min[a]) +
-               " > max[" + std::to_string(a) + "] = " + num(cropBox->max[a]) +
-               " (min is the corner with the smallest coordinates)";
-  }
-  if (planes.size() > std::size_t(kMaxClipPlanes))
-    return "clip_planes: " + std::to_string(planes.size()) + " planes, at most " +
-           std::to_string(kMaxClipPlanes) + " are supported";
-  for (std::size_t i = 0; i < planes.size(); ++i) {
-    const std::string name = "clip_planes[" + std::to_string(i) + "]";
-    if (!finite(planes[i].point) || !finite(planes[i].normal))
-      return name + ": point and normal must be finite numbers";
-    // A zero normal (or one whose length underflows) leaves the kept side undefined.
-    if (!(glm::length(planes[i].normal) > 0.0))
-      return name + ": the normal has zero length (it points to the part that is kept)";
-  }
+  if (cropBox)
+    if (const std::string p = cropBoxProblem(*cropBox); !p.empty()) return "crop_box: " + p;
+  if (const std::string p = clipPlaneCountProblem(planes.size()); !p.empty())
+    return "clip_planes: " + p;
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    if (const std::string p = clipPlaneProblem(planes[i]); !p.empty())
+      return "clip_planes[" + std::to_string(i) + "]: " + p;
   return {};
 }
 

@@ -31,6 +31,12 @@ struct CropBox {
 // The shaders keep one uniform slot per plane: more would need a larger parameter block.
 inline constexpr int kMaxClipPlanes = 4;
 
+// What is wrong with one piece ("" if nothing), without its name: Clipping::problem names it, the
+// scene reader reports it at the piece's JSON pointer.
+std::string cropBoxProblem(const CropBox& box);      // non-finite, min > max on an axis
+std::string clipPlaneProblem(const ClipPlane& plane);  // non-finite, zero-length normal
+std::string clipPlaneCountProblem(std::size_t planes);  // more than kMaxClipPlanes
+
 struct Clipping {
   std::optional<CropBox> cropBox;
   std::vector<ClipPlane> planes;

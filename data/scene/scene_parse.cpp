@@ -366,19 +366,13 @@ CropBox Reader::cropBox(const Json& j, const std::string& pointer) const {
   const Json* hi = member(j, "max");
   if (!lo || !hi) fail(pointer, "needs 'min' and 'max': opposite corners [x, y, z] in world mm");
   CropBox b{vec3(*lo, at(pointer, "min")), vec3(*hi, at(pointer, "max"))};
-  for (int a = 0; a < 3; ++a)
-    if (b.min[a] > b.max[a])
-      fail(pointer, "min[" + std::to_string(a) + "] = " + formatNumber(b.min[a]) + " > max[" +
-                        std::to_string(a) + "] = " + formatNumber(b.max[a]) +
-                        " (min is the corner with the smallest coordinates)");
+  if (const std::string p = cropBoxProblem(b); !p.empty()) fail(pointer, p);
   return b;
 }
 
 std::vector<ClipPlane> Reader::clipPlanes(const Json& j, const std::string& pointer) const {
   if (!j.is_array()) fail(pointer, "expected an array of {\"point\", \"normal\"}, got " + describeJson(j));
-  if (j.size() > std::size_t(kMaxClipPlanes))
-    fail(pointer, std::to_string(j.size()) + " planes, at most " + std::to_string(kMaxClipPlanes) +
-                      " are supported");
+  if (const std::string p = clipPlaneCountProblem(j.size()); !p.empty()) fail(pointer, p);
   std::vector<ClipPlane> planes;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string p = JsonLocator::child(pointer, i);
@@ -389,8 +383,8 @@ std::vector<ClipPlane> Reader::clipPlanes(const Json& j, const std::string& poin
     if (!point || !normal)
       fail(p, "needs 'point' and 'normal' (world mm; the normal points to the part that is kept)");
     ClipPlane c{vec3(*point, at(p, "point")), vec3(*normal, at(p, "normal"))};
-    if (!(glm::length(c.normal) > 0.0))
-      fail(at(p, "normal"), "the normal has zero length (it points to the part that is kept)");
+    // The numbers are finite (vec3 checked them): what is left to be wrong is the normal.
+    if (const std::string why = clipPlaneProblem(c); !why.empty()) fail(at(p, "normal"), why);
     planes.push_back(c);
   }
   return planes;
