@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "data/error.h"
+#include "data/io/load_volume.h"
 
 namespace easel {
 
@@ -37,12 +38,13 @@ fs::path normalised(const fs::path& dir) {
 }  // namespace
 
 bool isOpenableFile(const fs::path& path) {
-  // Kept in step with load_volume.cpp's formats (.nii.gz is matched as a whole).
-  static const char* const kExtensions[] = {".vti", ".vtk",    ".mha", ".mhd",  ".nrrd",
-                                            ".nhdr", ".nii", ".nii.gz", ".dcm", ".json"};
-  const std::string name = lower(path.filename().string());
-  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
-                     [&](const char* e) { return endsWith(name, e); });
+  // What loadVolume reads, and scenes (.nii.gz is matched as a whole).
+  static const std::vector<std::string> kExtensions = [] {
+    std::vector<std::string> e = volumeFileExtensions();
+    e.push_back(".json");
+    return e;
+  }();
+  return hasExtension(path, kExtensions);
 }
 
 bool hasExtension(const fs::path& path, const std::vector<std::string>& extensions) {

@@ -59,6 +59,13 @@ void reportNonFinite(Volume& v, const fs::path& path) {
 
 }  // namespace
 
+std::vector<std::string> volumeFileExtensions() {
+  std::vector<std::string> e;
+  for (const Format& f : kFormats) e.push_back(f.extension);
+  e.push_back(".dcm");
+  return e;
+}
+
 Volume loadVolume(const fs::path& path, const LoadOptions& options) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);

@@ -3,6 +3,7 @@
 // the file and the problem; non-fatal findings go to Volume::warnings.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "data/image.h"
 #include "data/mesh.h"
@@ -17,6 +18,8 @@ struct LoadOptions {
 // Dispatches on the path: a directory is a DICOM series; otherwise by extension
 // (.vti .vtk .mha .mhd .nrrd .nhdr .nii .nii.gz .dcm). Geometry ends up in LPS millimetres.
 Volume loadVolume(const std::filesystem::path& path, const LoadOptions& options = {});
+// The file extensions loadVolume reads, lower case, ".dcm" included (a file browser's filter).
+std::vector<std::string> volumeFileExtensions();
 
 // .stl .obj .ply .vtp .vtk, triangulated; coordinates taken as world LPS mm. .trx (a zip archive
 // or a directory) through loadTrx (data/io/trx_file.h): streamlines, converted from RAS.
