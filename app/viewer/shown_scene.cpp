@@ -59,10 +59,9 @@ void editVolume(Shown& s, int i) {
   s.bakedRevision = s.editor->revision();  // its edits were applied while it was shown
 }
 
-// The scene panel's edits into the job drawn; a scene whose meshes become translucent (or all
-// opaque again) moves to the A-buffer renderer (or back), so the window draws what `easel
-// render` draws for the saved session. An edit that cannot be drawn throws easel::Error.
-void applySceneEdits(Shown& s) {
+// applySceneEdits without the bounds: the edits into the job of whichever frame draws them
+// (the frame changes kind when its meshes become translucent or all opaque again).
+static void applyEditsToFrame(Shown& s) {
   const SceneEdits& edits = *s.edits;
   if (edits.translucent() && s.scene.fused) {
     auto h = std::make_unique<HybridFrame>();
@@ -101,6 +100,11 @@ void applySceneEdits(Shown& s) {
   }
 }
 
+void applySceneEdits(Shown& s) {
+  applyEditsToFrame(s);
+  s.updateBounds();  // moved volumes and meshes move them
+}
+
 Shown show(ViewerScene scene, int width, int height) {
   Shown s;
   s.scene = std::move(scene);
@@ -123,6 +127,7 @@ Shown show(ViewerScene scene, int width, int height) {
       s.editor = std::make_unique<TfEditor>(f->transferFunction, glm::dvec2(r.min, r.max));
   }
   if (!s.scene.single) startSceneEdits(s);
+  s.updateBounds();
   return s;
 }
 
@@ -228,27 +233,20 @@ void saveSession(const Shown& shown, const Camera& camera, const std::string& pa
 // (FILE-volume-N.json, N the volume's scene entry); returns the files written.
 std::string saveEditors(Shown& s, const std::string& file) {
   std::string written;
-  if (s.editor && (s.editor->dirty() || !s.edits)) {
-    s.editor->save(file);
-    written = file;
-  }
-  for (std::size_t i = 0; i < s.parked.size(); ++i) {
-    if (!s.parked[i] || !s.parked[i]->dirty()) continue;
+  // `editor` to FILE with `suffix` before its extension, listed in what was written.
+  auto saveBeside = [&](TfEditor& editor, const std::string& suffix) {
     const std::filesystem::path f = file;
-    const std::filesystem::path beside =
-        f.parent_path() / (f.stem().string() + "-volume-" +
-                           std::to_string(s.edits->volumes()[i].entry) + f.extension().string());
-    s.parked[i]->save(beside);
-    written += (written.empty() ? "" : ", ") + beside.string();
-  }
-  if (s.otherCanvas && s.otherCanvas->dirty()) {  // the other canvas' function, beside
-    const std::filesystem::path f = file;
-    const std::filesystem::path beside =
-        f.parent_path() /
-        (f.stem().string() + (s.otherCanvas->tf().is2D() ? "-2d" : "-1d") + f.extension().string());
-    s.otherCanvas->save(beside);
-    written += (written.empty() ? "" : ", ") + beside.string();
-  }
+    const std::filesystem::path to =
+        f.parent_path() / (f.stem().string() + suffix + f.extension().string());
+    editor.save(to);
+    written += (written.empty() ? "" : ", ") + to.string();
+  };
+  if (s.editor && (s.editor->dirty() || !s.edits)) saveBeside(*s.editor, "");
+  for (std::size_t i = 0; i < s.parked.size(); ++i)
+    if (s.parked[i] && s.parked[i]->dirty())
+      saveBeside(*s.parked[i], "-volume-" + std::to_string(s.edits->volumes()[i].entry));
+  if (s.otherCanvas && s.otherCanvas->dirty())  // the other canvas' function
+    saveBeside(*s.otherCanvas, s.otherCanvas->tf().is2D() ? "-2d" : "-1d");
   return written;
 }
 

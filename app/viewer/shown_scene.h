@@ -65,9 +65,15 @@ struct Shown {
     if (scene.hybrid) return scene.hybrid->job.fused.camera;
     return scene.fused ? scene.fused->job.camera : scene.single->job.camera;
   }
-  Bounds bounds() const {
-    if (scene.hybrid) return fusedWorldBounds(scene.hybrid->loaded.job);
-    return scene.fused ? fusedWorldBounds(scene.fused->job) : scene.single->volume->worldBounds();
+  // The scene's world bounds, found again only when the scene changes (show, applySceneEdits):
+  // a fused scene's are a pass over every mesh vertex, too much for every frame.
+  const Bounds& bounds() const { return bounds_; }
+  void updateBounds() {
+    if (scene.hybrid)
+      bounds_ = fusedWorldBounds(scene.hybrid->loaded.job);
+    else
+      bounds_ =
+          scene.fused ? fusedWorldBounds(scene.fused->job) : scene.single->volume->worldBounds();
   }
   const Scene& source() const {
     if (scene.hybrid) return scene.hybrid->loaded.scene;
@@ -90,6 +96,9 @@ struct Shown {
     *ms = stats.dispatchMilliseconds;
     return img;
   }
+
+ private:
+  Bounds bounds_{};
 };
 
 // The scene as the window shows it at width x height: its renderer, its editors (the first
