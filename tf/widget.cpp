@@ -111,7 +111,7 @@ double Widget::shapeAt(double x, double y) const {
     case WidgetShape::Points: {
       const double peak = pointsPeak(opacityPoints);
       if (peak <= 0.0) return 0.0;
-      return piecewise(opacityPoints, x, [](const OpacityPoint& q) { return q.opacity; }) / peak;
+      return pointsOpacity(x) / peak;
     }
     case WidgetShape::Ellipse: {
       const double dx = (x - p[0]) / p[2], dy = (y - p[1]) / p[3];
@@ -132,7 +132,7 @@ double Widget::shapeAt(double x, double y) const {
 double Widget::opacityAt(double x, double y) const {
   if (!enabled || role != WidgetRole::Visual) return 0.0;
   if (shape == WidgetShape::Points)
-    return opacity * piecewise(opacityPoints, x, [](const OpacityPoint& q) { return q.opacity; });
+    return opacity * pointsOpacity(x);
   return opacity * shapeAt(x, y);
 }
 
@@ -207,6 +207,11 @@ double Widget::maxShape(double x0, double x1) const {
   return 1.0;
 }
 
+double Widget::pointsOpacity(double x) const {
+  if (shape != WidgetShape::Points || opacityPoints.empty()) return 0.0;
+  return piecewise(opacityPoints, x, [](const OpacityPoint& q) { return q.opacity; });
+}
+
 double Widget::maxOpacity(double x0, double x1) const {
   if (!enabled || role != WidgetRole::Visual) return 0.0;
   if (shape != WidgetShape::Points) return opacity * maxShape(x0, x1);
@@ -214,7 +219,7 @@ double Widget::maxOpacity(double x0, double x1) const {
   // which could land one ulp below the value it bounds).
   if (x1 < x0) std::swap(x0, x1);
   auto at = [&](double x) {
-    return piecewise(opacityPoints, x, [](const OpacityPoint& q) { return q.opacity; });
+    return pointsOpacity(x);
   };
   double m = std::max(at(x0), at(x1));
   for (const auto& q : opacityPoints)

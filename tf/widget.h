@@ -65,6 +65,9 @@ struct Widget {
   double shapeAt(double x, double y = 0.0) const;
   // Opacity contributed at (x, y) (0 for classifier widgets and disabled ones).
   double opacityAt(double x, double y = 0.0) const;
+  // A points widget's own opacity at x: its points interpolated linearly, the ends held, before
+  // `opacity` scales it and whether it is drawn. 0 for other shapes.
+  double pointsOpacity(double x) const;
   glm::dvec3 colourAt(double x) const;
   // The x interval outside which the shape is constant along x (0 or held), so a table over the
   // union of these intervals, clamped at its ends, represents the widget exactly there.

@@ -11,7 +11,6 @@
 
 namespace easel {
 
-extern const char kNoEditor[];
 const char kNoEditor[] =
     "the transfer-function editor edits the 1D and 2D functions of single-volume scenes (without "
     "vessel shifts) and the 1D functions of fused and hybrid scenes; this scene has none to "

@@ -11,19 +11,6 @@ namespace {
 
 double gaussianHalfWidth(const Widget& w) { return 2.0 * w.p[1]; }
 
-// A points widget's own opacity at x, as Widget::opacityAt interpolates it (ends held), without
-// its widget opacity and whether it is drawn.
-double pointsOpacity(const std::vector<OpacityPoint>& pts, double x) {
-  if (x <= pts.front().value) return pts.front().opacity;
-  if (x >= pts.back().value) return pts.back().opacity;
-  const auto b = std::upper_bound(pts.begin(), pts.end(), x,
-                                  [](double v, const OpacityPoint& q) { return v < q.value; });
-  const auto a = b - 1;
-  const double span = b->value - a->value;
-  if (span <= 0.0) return b->opacity;
-  return a->opacity + (b->opacity - a->opacity) * ((x - a->value) / span);
-}
-
 }  // namespace
 
 TfEditor::TfEditor(TransferFunction tf, glm::dvec2 valueRange, std::size_t undoDepth)
@@ -153,7 +140,7 @@ int TfEditor::addPoint(int i, double value) {
   if (!std::isfinite(value)) throw Error("a point's value must be finite");
   std::vector<Widget> widgets = tf().widgets();
   auto& pts = widgets[std::size_t(i)].opacityPoints;
-  const OpacityPoint q{value, pointsOpacity(pts, value)};
+  const OpacityPoint q{value, widgets[std::size_t(i)].pointsOpacity(value)};
   const auto at = std::upper_bound(pts.begin(), pts.end(), value,
                                    [](double v, const OpacityPoint& p) { return v < p.value; });
   const int k = int(at - pts.begin());
@@ -206,7 +193,7 @@ void TfEditor::setPointColour(int i, int k, const glm::dvec3& rgb) {
 double TfEditor::curveAt(int i, double value) const {
   checkIndex(i);
   const Widget& w = tf().widgets()[std::size_t(i)];
-  if (w.shape == WidgetShape::Points) return w.opacity * pointsOpacity(w.opacityPoints, value);
+  if (w.shape == WidgetShape::Points) return w.opacity * w.pointsOpacity(value);
   return w.opacity * w.shapeAt(value);
 }
 
