@@ -13,16 +13,17 @@ double gaussianHalfWidth(const Widget& w) { return 2.0 * w.p[1]; }
 
 }  // namespace
 
+glm::dvec2 usableRange(glm::dvec2 r) {
+  if (r.y > r.x && std::isfinite(r.x) && std::isfinite(r.y)) return r;
+  const double v = std::isfinite(r.x) ? r.x : 0.0;
+  return {v - 0.5, v + 0.5};
+}
+
 TfEditor::TfEditor(TransferFunction tf, glm::dvec2 valueRange, std::size_t undoDepth)
-    : TfEditorBase(std::move(tf), undoDepth), range_(valueRange) {
+    : TfEditorBase(std::move(tf), undoDepth), range_(usableRange(valueRange)) {
   if (this->tf().is2D())
     throw Error("the transfer-function editor edits 1D functions; '" + this->tf().name() +
                 "' is 2D");
-  if (!(range_.y > range_.x) || !std::isfinite(range_.x) || !std::isfinite(range_.y)) {
-    // A constant volume: a unit range around its value.
-    const double v = std::isfinite(range_.x) ? range_.x : 0.0;
-    range_ = {v - 0.5, v + 0.5};
-  }
 }
 
 TfEditor::TfEditor(TransferFunction tf, glm::dvec2 valueRange, std::size_t undoDepth, Canvas2D)

@@ -22,6 +22,10 @@
 
 namespace easel {
 
+// A canvas axis with a width: `r` itself, or for a constant volume (or no finite range) a unit
+// range around its value.
+glm::dvec2 usableRange(glm::dvec2 r);
+
 class TfEditor : public TfEditorBase {
  public:
   // `valueRange`: the canvas' value axis (the volume's values). Throws easel::Error for a 2D

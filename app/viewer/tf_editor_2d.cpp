@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kOutOfReach = std::numeric_limits<double>::infinity();
 
-glm::dvec2 usable(glm::dvec2 r) {
-  if (r.y > r.x && std::isfinite(r.x) && std::isfinite(r.y)) return r;
-  const double v = std::isfinite(r.x) ? r.x : 0.0;
-  return {v - 0.5, v + 0.5};
-}
-
 }  // namespace
 
 TfCanvas2D canvasFor(const Volume& v, const TransferFunction& tf) {
@@ -42,11 +36,11 @@ TfCanvas2D canvasFor(const Volume& v, const TransferFunction& tf) {
 }
 
 TfEditor2D::TfEditor2D(TransferFunction tf, TfCanvas2D canvas, std::size_t undoDepth)
-    : TfEditor(std::move(tf), usable(canvas.x), undoDepth, Canvas2D{}), canvas_(canvas) {
+    : TfEditor(std::move(tf), usableRange(canvas.x), undoDepth, Canvas2D{}), canvas_(canvas) {
   if (canvas_.axes == WidgetAxes::Value)
     throw Error("the 2D transfer-function editor needs 2D axes (value-gradient, two-channels)");
-  canvas_.x = usable(canvas_.x);
-  canvas_.y = usable(canvas_.y);
+  canvas_.x = usableRange(canvas_.x);
+  canvas_.y = usableRange(canvas_.y);
   if (const std::string why = whyNot(this->tf()); !why.empty())
     throw Error("the 2D transfer-function editor: '" + this->tf().name() + "' " + why);
 }
