@@ -6,7 +6,6 @@
 #include "app/viewer/tf_density.h"
 #include "app/viewer/tf_editor_2d.h"
 #include "data/error.h"
-#include "data/value_gradient_histogram.h"
 #include "tf/tf_file.h"
 
 namespace easel {
@@ -269,9 +268,11 @@ void switchCanvas(Shown& s, WidgetAxes axes) {
     const ValueRange r = v.valueRange();
     std::unique_ptr<TfEditor> next;
     if (axes == WidgetAxes::ValueGradient) {
+      auto density =
+          std::make_shared<const TfDensityImage>(tfDensity(v, WidgetAxes::ValueGradient));
       const TransferFunction tf =
-          toValueGradient(s.editor->tf(), {r.min, r.max}, std::max(maxGradientMagnitude(v), 1e-6));
-      s.scene.editor = editorData(v, tf);
+          toValueGradient(s.editor->tf(), {r.min, r.max}, std::max(density->maxGradient, 1e-6));
+      s.scene.editor = editorData(v, tf, std::move(density));
       next = std::make_unique<TfEditor2D>(tf, s.scene.editor->canvas);
     } else {
       next = std::make_unique<TfEditor>(toValue(s.editor->tf()), glm::dvec2(r.min, r.max));

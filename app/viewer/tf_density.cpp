@@ -18,6 +18,7 @@ TfDensityImage tfDensity(const Volume& v, WidgetAxes axes) {
     } else {
       ValueGradientHistogram h = valueGradientHistogram(v, kDensityBins, kDensityBins);
       d.x = h.x, d.y = h.y, d.counts = std::move(h.counts);
+      d.maxGradient = h.maxGradient;
     }
   } catch (const Error&) {
     d.counts.clear();  // a volume without the channels: the canvas goes without it
@@ -26,10 +27,14 @@ TfDensityImage tfDensity(const Volume& v, WidgetAxes axes) {
 }
 
 EditorData editorData(const Volume& v, const TransferFunction& tf) {
-  EditorData e;
-  e.canvas = canvasFor(v, tf);
-  e.density = std::make_shared<const TfDensityImage>(tfDensity(v, e.canvas.axes));
-  return e;
+  const WidgetAxes axes = tf.is2D() ? tf.axes() : WidgetAxes::ValueGradient;
+  return editorData(v, tf, std::make_shared<const TfDensityImage>(tfDensity(v, axes)));
+}
+
+EditorData editorData(const Volume& v, const TransferFunction& tf,
+                      std::shared_ptr<const TfDensityImage> density) {
+  // The histogram's count found the largest gradient already: the canvas takes it from there.
+  return {canvasFor(v, tf, density->maxGradient), std::move(density)};
 }
 
 }  // namespace easel

@@ -22,6 +22,7 @@ struct TfDensityImage {
   WidgetAxes axes = WidgetAxes::Value;
   HistogramBins x, y;
   std::vector<std::uint64_t> counts;  // x.count * y.count, x fastest; empty: none
+  double maxGradient = 0.0;           // value x gradient: the largest magnitude counted
   bool matches(const Volume* v, WidgetAxes a) const {
     return v && volume == v && volumeRevision == v->revision() && axes == a;
   }
@@ -39,5 +40,8 @@ struct EditorData {
   std::shared_ptr<const TfDensityImage> density;
 };
 EditorData editorData(const Volume& v, const TransferFunction& tf);
+// The same from a histogram already counted over the function's axes (`density`).
+EditorData editorData(const Volume& v, const TransferFunction& tf,
+                      std::shared_ptr<const TfDensityImage> density);
 
 }  // namespace easel

@@ -16,6 +16,11 @@ constexpr double kOutOfReach = std::numeric_limits<double>::infinity();
 }  // namespace
 
 TfCanvas2D canvasFor(const Volume& v, const TransferFunction& tf) {
+  const bool gradient = !tf.is2D() || tf.axes() == WidgetAxes::ValueGradient;
+  return canvasFor(v, tf, gradient ? maxGradientMagnitude(v) : 0.0);
+}
+
+TfCanvas2D canvasFor(const Volume& v, const TransferFunction& tf, double maxGradient) {
   TfCanvas2D c;
   c.axes = tf.is2D() ? tf.axes() : WidgetAxes::ValueGradient;
   const ValueRange x = v.channelRange(0);
@@ -24,7 +29,7 @@ TfCanvas2D canvasFor(const Volume& v, const TransferFunction& tf) {
     const ValueRange y = v.channelRange(1);
     c.y = {y.min, y.max};
   } else {
-    c.y = {0.0, maxGradientMagnitude(v)};
+    c.y = {0.0, maxGradient};
   }
   if (tf.is2D() && !tf.widgets().empty()) {
     const glm::dvec2 wx = tf.valueDomain(), wy = tf.yDomain();
@@ -48,8 +53,9 @@ TfEditor2D::TfEditor2D(TransferFunction tf, TfCanvas2D canvas, std::size_t undoD
 std::string TfEditor2D::whyNot(const TransferFunction& t) const {
   if (!t.is2D())
     return t.widgets().empty() ? std::string()
-                               : std::string("is a 1D transfer function; this editor edits 2D "
-                                             "functions over ") +
+                               : std::string(
+                                     "is a 1D transfer function; this editor edits 2D "
+                                     "functions over ") +
                                      axesName(canvas_.axes);
   if (t.axes() != canvas_.axes)
     return std::string("is 2D over ") + axesName(t.axes()) + "; this editor's canvas is over " +
@@ -187,8 +193,7 @@ bool TfEditor2D::inside(int i, double x, double y) const {
   }
 }
 
-double TfEditor2D::edgeDistance(int i, TfHandle h, double x, double y, double tx,
-                                double ty) const {
+double TfEditor2D::edgeDistance(int i, TfHandle h, double x, double y, double tx, double ty) const {
   const Widget& w = tf().widgets()[std::size_t(i)];
   const auto& p = w.p;
   const glm::dvec4 b = bounds(i);
@@ -242,8 +247,7 @@ TfHit TfEditor2D::hit(double x, double y, double xTolerance, double yTolerance) 
   for (int i : order) {
     if (!isShape2D(tf().widgets()[std::size_t(i)].shape)) continue;
     const glm::dvec2 c = centre(i);
-    if (inside(i, x, y) ||
-        (std::abs(x - c.x) <= xTolerance && std::abs(y - c.y) <= yTolerance))
+    if (inside(i, x, y) || (std::abs(x - c.x) <= xTolerance && std::abs(y - c.y) <= yTolerance))
       return {i, TfHandle::Body};
   }
   return {};

@@ -31,6 +31,8 @@ struct TfCanvas2D {
 // (data/value_gradient_histogram.h, a pass over the voxels) or over channel 1's values; each
 // widened to the function's widgets, so that every one of them is on the canvas.
 TfCanvas2D canvasFor(const Volume& v, const TransferFunction& tf);
+// The same with the volume's largest gradient magnitude known (it is a pass over the volume).
+TfCanvas2D canvasFor(const Volume& v, const TransferFunction& tf, double maxGradient);
 
 class TfEditor2D : public TfEditor {
  public:
