@@ -10,6 +10,7 @@
 #include "tests/raycast/expect_close.h"
 #include "tests/raycast/gpu_fixture.h"
 #include "tests/raycast/scenes.h"
+#include "tests/support/constant_volume.h"
 
 namespace easel {
 namespace {
@@ -99,8 +100,7 @@ RenderJob latticeCubeJob(const Volume& v) {
 }
 
 TEST_F(GpuClipping, PlanesThroughVoxelCentresAndTangentToTheBox) {
-  Volume v({16, 16, 16}, VoxelType::F32);
-  for (std::size_t i = 0; i < v.voxelCount(); ++i) v.as<float>()[i] = 1.0f;
+  const Volume v = test::constantVolume({16, 16, 16}, 1.0f);
   RenderJob job = latticeCubeJob(v);
   GpuRaycaster gpu;
   const Image plain = gpu.render(job);

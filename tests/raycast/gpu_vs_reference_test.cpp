@@ -10,6 +10,7 @@
 #include "tests/raycast/expect_close.h"
 #include "tests/raycast/gpu_fixture.h"
 #include "tests/raycast/scenes.h"
+#include "tests/support/constant_volume.h"
 
 namespace easel {
 namespace {
@@ -78,8 +79,7 @@ TEST_F(GpuVsReference, DepthMatchesTheReference) {
 }
 
 TEST_F(GpuVsReference, ConstantSlabGivesBeerLambertOnTheGpu) {
-  Volume v({16, 16, 16}, VoxelType::F32);
-  for (std::size_t i = 0; i < v.voxelCount(); ++i) v.as<float>()[i] = 1.0f;
+  const Volume v = test::constantVolume({16, 16, 16}, 1.0f);
   RenderJob job;
   job.volume = &v;
   job.lut = TransferFunction({{0.0, {1, 1, 1, 0.2}}, {2.0, {1, 1, 1, 0.2}}}).bake(8);

@@ -11,15 +11,13 @@
 #include "renderer/reference/ray_box.h"
 #include "renderer/reference/reference_raycaster.h"
 #include "tests/raycast/scenes.h"
+#include "tests/support/constant_volume.h"
 
 namespace easel {
 namespace {
 
-Volume constantCube() {
-  Volume v({16, 16, 16}, VoxelType::F32);
-  for (std::size_t i = 0; i < v.voxelCount(); ++i) v.as<float>()[i] = 1.0f;
-  return v;  // identity voxel-to-world: index = world, box [-0.5, 15.5]^3
-}
+// Identity voxel-to-world: index = world, box [-0.5, 15.5]^3.
+Volume constantCube() { return test::constantVolume({16, 16, 16}, 1.0f); }
 
 // Orthographic rays along +x over the whole y-z face (pixels 1 mm apart, centres at .0); the
 // eye 1/128 mm off the lattice so that no sample falls on a box face, unless `onLattice`.

@@ -8,15 +8,12 @@
 #include <limits>
 
 #include "renderer/reference/reference_raycaster.h"
+#include "tests/support/constant_volume.h"
 
 namespace easel {
 namespace {
 
-Volume constantVolume(std::array<int, 3> dims, float value) {
-  Volume v(dims, VoxelType::F32);
-  for (std::size_t i = 0; i < v.voxelCount(); ++i) v.as<float>()[i] = value;
-  return v;
-}
+using test::constantVolume;
 
 TransferFunction constantTf(double alpha, glm::dvec3 rgb = {1.0, 0.5, 0.25}) {
   return TransferFunction({{0.0, glm::dvec4(rgb, alpha)}, {2.0, glm::dvec4(rgb, alpha)}});
