@@ -22,18 +22,8 @@ std::string airScene() {
     "volumes": [{"phantom": "air-pockets", "dims": [48, 48, 48], "noise_hu": 10,
                  "transfer_function": "air"}],
     "transfer_functions": {"air": {"file": ")" +
-                                   (sourceRoot() / "scenes/tf/air-near-blood.json").string() +
-                                   R"("}}})");
-}
-
-std::string view(const std::string& scene, const std::string& script, const std::string& name) {
-  return viewWithScript(scene, script, name,
-                        " --size 64x64 --exit --save-scene " +
-                            scratch(name + "-session.json").string());
-}
-
-void expectSessionRendersAsShown(const std::string& name, const std::string& shot) {
-  test::expectSessionRendersAsShown(name, shot, "64x64");
+                                        (sourceRoot() / "scenes/tf/air-near-blood.json").string() +
+                                        R"("}}})");
 }
 
 TEST(CliFeatureControls, ConditionsAreAnUndoableEditAndBadRulesChangeNothing) {
@@ -58,7 +48,7 @@ TEST(CliFeatureControls, ConditionsAreAnUndoableEditAndBadRulesChangeNothing) {
     {"type": "tf", "command": "redo"},
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-fc-redone.png"}])");
-  const std::string log = view(airScene(), script, "fc");
+  const std::string log = viewAndSaveSession(airScene(), script, "fc", "64x64");
   EXPECT_GT(maxError("fc-none.png", "fc-near.png"), 0.05) << log;
   EXPECT_GT(maxError("fc-not-near.png", "fc-none.png"), 0.05);
   EXPECT_GT(maxError("fc-not-near.png", "fc-near.png"), 0.05);
@@ -71,7 +61,7 @@ TEST(CliFeatureControls, ConditionsAreAnUndoableEditAndBadRulesChangeNothing) {
   std::stringstream session;
   session << std::ifstream(scratch("fc-session.json")).rdbuf();
   EXPECT_NE(session.str().find("air near soft-tissue > 0.3"), std::string::npos) << session.str();
-  expectSessionRendersAsShown("fc", "fc-redone.png");
+  expectSessionRendersAsShown("fc", "fc-redone.png", "64x64");
 }
 
 TEST(CliFeatureControls, BoundaryAwareReconstructionSwitchesOnAndIsRefusedWithConditions) {
@@ -86,14 +76,14 @@ TEST(CliFeatureControls, BoundaryAwareReconstructionSwitchesOnAndIsRefusedWithCo
     {"type": "reconstruction", "mode": "boundary-aware", "sigma": 1.5},
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-fc-ba-on.png"}])");
-  const std::string log = view(airScene(), script, "fc-ba");
+  const std::string log = viewAndSaveSession(airScene(), script, "fc-ba", "64x64");
   EXPECT_NE(log.find("boundary-aware reconstruction is off: "), std::string::npos) << log;
   EXPECT_NE(log.find("spatial conditions"), std::string::npos) << log;
   EXPECT_GT(maxError("fc-ba-on.png", "fc-ba-standard.png"), 1.5 / 255.0) << log;
   std::stringstream session;
   session << std::ifstream(scratch("fc-ba-session.json")).rdbuf();
   EXPECT_NE(session.str().find("boundary-aware"), std::string::npos) << session.str();
-  expectSessionRendersAsShown("fc-ba", "fc-ba-on.png");
+  expectSessionRendersAsShown("fc-ba", "fc-ba-on.png", "64x64");
 }
 
 }  // namespace

@@ -28,20 +28,11 @@ std::string fusedScene() {
                 {"phantom": "torso", "dims": [24, 24, 24], "spacing": [6, 6, 6],
                  "transfer_function": "ct-soft-tissue",
                  "transform": [1,0,0,90, 0,1,0,0, 0,0,1,0, 0,0,0,1]}],
-    "meshes": [{"file": ")" + obj.string() + R"(", "color": [0.9, 0.6, 0.3, 1.0]}]})");
+    "meshes": [{"file": ")" + obj.string() +
+                                        R"(", "color": [0.9, 0.6, 0.3, 1.0]}]})");
 }
 
 // `easel view SCENE --script SCRIPT --exit --save-scene NAME-session.json` at 64x64.
-std::string view(const std::string& scene, const std::string& script, const std::string& name) {
-  return viewWithScript(scene, script, name,
-                        " --size 64x64 --frame-log --exit --save-scene " +
-                            scratch(name + "-session.json").string());
-}
-
-void expectSessionRendersAsShown(const std::string& name, const std::string& shot) {
-  test::expectSessionRendersAsShown(name, shot, "64x64");
-}
-
 TEST(CliScenePanel, EditsChangeTheFrameAndTheSessionRendersThemHeadless) {
   if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (package xvfb)";
   const std::string script = writeFile("sp-events.json", R"([
@@ -55,11 +46,12 @@ TEST(CliScenePanel, EditsChangeTheFrameAndTheSessionRendersThemHeadless) {
     {"type": "mesh", "index": 0, "translate": [0, 0, 30], "rotate": [20, 0, 0]},
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-sp-moved.png"}])");
-  const std::string log = view(fusedScene(), script, "sp-edits");
+  const std::string log =
+      viewAndSaveSession(fusedScene(), script, "sp-edits", "64x64", " --frame-log");
   EXPECT_GT(maxError("sp-hidden.png", "sp-before.png"), 0.05) << "hiding a volume changes nothing";
   EXPECT_GT(maxError("sp-moved.png", "sp-hidden.png"), 0.05);
   EXPECT_GT(maxError("sp-moved.png", "sp-before.png"), 0.05);
-  expectSessionRendersAsShown("sp-edits", "sp-moved.png");
+  expectSessionRendersAsShown("sp-edits", "sp-moved.png", "64x64");
 }
 
 // A translucent mesh moves the frame to the A-buffer (as `easel render` would for the saved
@@ -72,12 +64,12 @@ TEST(CliScenePanel, MeshOpacitySwitchesBetweenTheFusedAndTheABufferFrames) {
     {"type": "mesh", "index": 0, "color": [0.2, 0.5, 1.0, 0.4]},
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-sp-translucent.png"}])");
-  view(fusedScene(), translucent, "sp-alpha");
+  viewAndSaveSession(fusedScene(), translucent, "sp-alpha", "64x64", " --frame-log");
   EXPECT_GT(maxError("sp-translucent.png", "sp-opaque.png"), 0.05);
   std::stringstream session;
   session << std::ifstream(scratch("sp-alpha-session.json")).rdbuf();
   EXPECT_NE(session.str().find("0.4"), std::string::npos) << session.str();
-  expectSessionRendersAsShown("sp-alpha", "sp-translucent.png");
+  expectSessionRendersAsShown("sp-alpha", "sp-translucent.png", "64x64");
 
   const std::string back = writeFile("sp-back-events.json", R"([
     {"type": "mesh", "index": 0, "color": [0.2, 0.5, 1.0, 0.4]},
@@ -85,9 +77,9 @@ TEST(CliScenePanel, MeshOpacitySwitchesBetweenTheFusedAndTheABufferFrames) {
     {"type": "mesh", "index": 0, "color": [0.9, 0.6, 0.3, 1.0]},
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-sp-opaque-again.png"}])");
-  view(fusedScene(), back, "sp-back");
+  viewAndSaveSession(fusedScene(), back, "sp-back", "64x64", " --frame-log");
   EXPECT_LE(maxError("sp-opaque-again.png", "sp-opaque.png"), 1.0 / 255.0);
-  expectSessionRendersAsShown("sp-back", "sp-opaque-again.png");
+  expectSessionRendersAsShown("sp-back", "sp-opaque-again.png", "64x64");
 }
 
 // The editor edits the chosen volume's function; the session carries it inline.
@@ -100,12 +92,13 @@ TEST(CliScenePanel, EditorEditsTheChosenVolumesFunction) {
     {"type": "tf_drag", "widget": 0, "by": [-150, 0.3], "steps": 2},
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-sp-tf-after.png"}])");
-  const std::string log = view(fusedScene(), script, "sp-tf");
+  const std::string log =
+      viewAndSaveSession(fusedScene(), script, "sp-tf", "64x64", " --frame-log");
   EXPECT_GT(maxError("sp-tf-after.png", "sp-tf-before.png"), 0.02) << log;
   std::stringstream session;
   session << std::ifstream(scratch("sp-tf-session.json")).rdbuf();
   EXPECT_NE(session.str().find("edited-volume-1"), std::string::npos) << session.str();
-  expectSessionRendersAsShown("sp-tf", "sp-tf-after.png");
+  expectSessionRendersAsShown("sp-tf", "sp-tf-after.png", "64x64");
 }
 
 // Edits that cannot be drawn are taken back and reported; objects that do not exist are named.
@@ -119,13 +112,14 @@ TEST(CliScenePanel, EditsThatCannotBeDrawnAreUndoneAndReported) {
     {"type": "volume", "index": 7, "weight": 0.5},
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-sp-bad-after.png"}])");
-  const std::string log = view(fusedScene(), script, "sp-bad");
+  const std::string log =
+      viewAndSaveSession(fusedScene(), script, "sp-bad", "64x64", " --frame-log");
   EXPECT_NE(log.find("the scene edit was undone: every volume is hidden"), std::string::npos)
       << log;
   EXPECT_NE(log.find("the scene has 2 volumes"), std::string::npos) << log;
   // Volume 0 stays hidden, volume 1 is back: the frame shows volume 1 and the mesh.
   EXPECT_GT(maxError("sp-bad-after.png", "sp-bad-before.png"), 0.05);
-  expectSessionRendersAsShown("sp-bad", "sp-bad-after.png");
+  expectSessionRendersAsShown("sp-bad", "sp-bad-after.png", "64x64");
 }
 
 }  // namespace

@@ -35,6 +35,16 @@ inline std::string viewWithScript(const std::string& input, const std::string& s
   return text.str();
 }
 
+// viewWithScript at SIZE ("64x64") that ends with the script and saves the session to scratch
+// NAME-session.json (OPTIONS with a leading space).
+inline std::string viewAndSaveSession(const std::string& input, const std::string& script,
+                                      const std::string& name, const std::string& size,
+                                      const std::string& options = "") {
+  return viewWithScript(input, script, name,
+                        " --size " + size + options + " --exit --save-scene " +
+                            scratch(name + "-session.json").string());
+}
+
 // The largest channel difference between two scratch images (names without the "cli-" prefix).
 inline double maxError(const std::string& a, const std::string& b) {
   return compareImages(readImage(scratch(a)), readImage(scratch(b))).maxError;
@@ -44,8 +54,8 @@ inline double maxError(const std::string& a, const std::string& b) {
 // window's screenshot `shot`: equal to 1/255.
 inline void expectSessionRendersAsShown(const std::string& name, const std::string& shot,
                                         const std::string& size) {
-  const CliRun r = easel("render " + scratch(name + "-session.json").string() + " --size " +
-                         size + " -o " + scratch(name + "-headless.png").string());
+  const CliRun r = easel("render " + scratch(name + "-session.json").string() + " --size " + size +
+                         " -o " + scratch(name + "-headless.png").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_LE(maxError(name + "-headless.png", shot), 1.0 / 255.0);
 }

@@ -33,9 +33,7 @@ TEST(CliViewerClipping, CropBoxPlaneAndHandleDragCutThePictureAsTheHeadlessPathD
     {"type": "idle"},
     {"type": "screenshot", "file": "cli-vc-plane.png"},
     {"type": "crop_box", "min": [5, 0, 0], "max": [1, 0, 0]}])");
-  const std::string log =
-      viewWithScript("phantom:torso", script, "vc",
-                     " --size 96x96 --exit --save-scene " + scratch("vc-session.json").string());
+  const std::string log = viewAndSaveSession("phantom:torso", script, "vc", "96x96");
   EXPECT_GT(maxError("vc-box.png", "vc-full.png"), 0.05);
   EXPECT_GT(maxError("vc-dragged.png", "vc-box.png"), 0.05);
   EXPECT_GT(maxError("vc-plane.png", "vc-dragged.png"), 0.05);
